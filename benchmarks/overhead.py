@@ -309,7 +309,7 @@ _TIMED_LIBSUMO = {
     "poi": ("getAllContextSubscriptionResults",),
     "vehicle": ("setSpeed", "slowDown", "getSpeed", "getDistance", "getDrivingDistance",
                 "getRoute", "getRoadID", "getLanePosition", "getTypeID", "getVehicleClass",
-                "getSpeedFactor", "getMaxSpeed", "getAllowedSpeed", "getLength",
+                "getSpeedFactor", "getMaxSpeed", "getAccel", "getAllowedSpeed", "getLength",
                 "getAllSubscriptionResults", "getSubscriptionResults"),
     "simulation": ("getArrivedIDList", "getDepartedIDList", "getStartingTeleportIDList",
                    "getEndingTeleportIDList", "getDeltaT", "getTime"),

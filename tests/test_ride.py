@@ -294,3 +294,47 @@ def test_evaluation_window():
     # The window is rounded up to the coarse grid of the free decay (ride docstring).
     tail = result.window_s[0] - result.crossing_time_s[0]
     assert model.tail_s - ride.DEFAULT_DT_S <= tail <= model.tail_s + ride._FREE_DT_S
+
+
+def test_trace_kinematics_of_constant_deceleration_are_the_closed_form():
+    # The Hermite path is exact for constant acceleration; what is left is the linear step
+    # inside 1/64 of a 0.1 s interval: far below 1 microsecond.
+    length_m, x0_m, v0_ms, b = 4.0, -3.0, 30 * KMH, 2.0
+
+    def time_at(x_m):  # the earlier root of x0 + v0 t - b t^2 / 2 = x
+        return 2 * (x_m - x0_m) / (v0_ms + np.sqrt(v0_ms**2 - 2 * b * (x_m - x0_m)))
+
+    t_s = np.arange(0.0, time_at(length_m + 1.0), 0.1)
+    accelerating = ride.SpeedTrace(t_s, x0_m + v0_ms * t_s + t_s**2 / 2, v0_ms + t_s)
+    braking = ride.SpeedTrace(t_s, x0_m + v0_ms * t_s - b * t_s**2 / 2, v0_ms - b * t_s)
+    kinematics = ride.trace_kinematics([braking, accelerating], length_m)
+    assert kinematics.entry_time_s[0] == pytest.approx(time_at(0.0), abs=1e-6)
+    assert kinematics.exit_time_s[0] == pytest.approx(time_at(length_m), abs=1e-6)
+    # Lowest at the trailing edge, braking; at the leading edge, accelerating. Speeds at the
+    # edges are interpolated linearly in position between samples: exact to the curvature
+    # of v(x) over one 0.1 s step (about 2 mm/s here).
+    assert kinematics.min_speed_ms[0] == pytest.approx(
+        np.sqrt(v0_ms**2 - 2 * b * (length_m - x0_m)), abs=5e-3)
+    assert kinematics.min_speed_ms[1] == pytest.approx(np.sqrt(v0_ms**2 + 2 * -x0_m),
+                                                       abs=5e-3)
+
+
+def test_trace_kinematics_of_a_vehicle_stopped_on_the_hump():
+    # Queued on the hump: positions repeat while stopped; a time recorded twice is dropped.
+    t_s = np.array([0.0, 1.0, 1.0, 2.0, 3.0, 4.0, 5.0])
+    x_m = np.array([-2.0, 0.5, 0.5, 1.0, 1.0, 3.0, 5.0])
+    v_ms = np.array([2.5, 1.0, 1.0, 0.0, 0.0, 2.0, 2.0])
+    kinematics = ride.trace_kinematics([ride.SpeedTrace(t_s, x_m, v_ms)], 4.0)
+    assert 0.0 < kinematics.entry_time_s[0] < 1.0
+    assert 4.0 < kinematics.exit_time_s[0] < 5.0
+    assert kinematics.min_speed_ms[0] == 0.0
+    result = ride.speed_traces(make_profile("sinusoidal", 0.08, 4.0), PASSENGER,
+                               [ride.SpeedTrace(t_s, x_m, v_ms)])
+    assert result.crossing_time_s[0] == pytest.approx(
+        kinematics.exit_time_s[0] - kinematics.entry_time_s[0], abs=ride.DEFAULT_DT_S)
+
+
+def test_a_trace_that_does_not_span_the_hump_is_refused():
+    t_s = np.linspace(0.0, 1.0, 11)
+    with pytest.raises(ValueError, match="must run from before the hump"):
+        ride.trace_kinematics([ride.SpeedTrace(t_s, 1.0 + t_s, np.ones(11))], 4.0)

@@ -363,3 +363,36 @@ edges = ["AB", "BC"]
     per_vehicle = crossings.groupby("vehicle_id").hump_id.nunique()
     complete = arrived & changed
     assert complete and all(per_vehicle.get(v, 0) >= 1 for v in complete)
+
+
+def test_traces_have_every_step_over_the_hump_and_match_sumo_fcd(tmp_path):
+    """Each trace holds every SUMO step from just ahead of the leading edge until the front has
+    passed the trailing edge, and its speeds are SUMO's own: its FCD output, written with 2
+    decimals (hence the 0.006 m/s tolerance). SUMO labels a step's output with the time the
+    step began, while the controller sees the result when ``simulation.getTime()`` already
+    reads the next step (TraCI runs before the move: SUMO's docs, Simulation_Loop): sample
+    time t is FCD time t - step."""
+    from humpsim.traffic import scenario as scenario_files
+    from humpsim.traffic.simulate import run_simulation
+
+    scenario = scenario_files.load_scenario(write_scenario(tmp_path, duration_s=200))
+    net = hump_files.load_net(scenario.net)
+    humps = {h.id: h for h in hump_files.read_humps(scenario.humps_file, net)}
+    routes = scenario_files.write_demand(scenario, tmp_path / "demand.rou.xml")
+    record = run_simulation(scenario, list(humps.values()), net, routes, tmp_path, "t.",
+                            control=True)
+    assert len(record.traces) > 50
+    step_s = scenario.step_length_s
+    fcd = pd.read_csv(record.fcd, sep=";").set_index(["vehicle_id", "timestep_time"])
+    compared = 0
+    for trace in record.traces:
+        t, x = np.asarray(trace.time_s), np.asarray(trace.position_m)
+        length_m = humps[trace.hump_id].profile.length_m
+        assert np.allclose(np.diff(t), step_s), trace.vehicle_id
+        assert -5.0 < x[0] <= 0.0 and x[-1] >= length_m and x[-2] < length_m
+        for time_s, speed in zip(t - step_s, trace.speed_ms):
+            key = (trace.vehicle_id, round(time_s))
+            if abs(time_s - round(time_s)) < 1e-6 and key in fcd.index:
+                assert speed == pytest.approx(fcd.loc[key, "vehicle_speed"], abs=0.006)
+                compared += 1
+    assert compared > 50

@@ -213,6 +213,17 @@ def evaluate_road_input(vehicle: QuarterCar, road_z_m, n_exit, dt_s=DEFAULT_DT_S
     keep_histories : bool
         Keep each crossing's time histories.
     """
+    # Rows one after another (a queued vehicle's crossing can be far longer than the others).
+    rows = [np.asarray(r, dtype=float) for r in road_z_m]
+    row_lengths = np.array([len(r) for r in rows], dtype=np.int64)
+    offsets = np.concatenate([[0], np.cumsum(row_lengths)[:-1]]).astype(np.int64)
+    road = np.concatenate(rows) if rows else np.zeros(0)
+    return _evaluate_flat_road(vehicle, road, offsets, row_lengths, n_exit, dt_s, keep_histories)
+
+
+def _evaluate_flat_road(vehicle, road, offsets, row_lengths, n_exit, dt_s, keep_histories):
+    """:func:`evaluate_road_input` of crossings laid one after another in one array: crossing i
+    is ``road[offsets[i]:offsets[i] + row_lengths[i]]`` [m]."""
     model = discretise(vehicle, float(dt_s))
     n_exit = np.asarray(n_exit, dtype=np.int64)
     if np.any(n_exit < _MIN_SAMPLES_ON_HUMP):
@@ -220,11 +231,6 @@ def evaluate_road_input(vehicle: QuarterCar, road_z_m, n_exit, dt_s=DEFAULT_DT_S
         raise ValueError(f"dt_s = {dt_s:g} s is too coarse: a crossing of "
                          f"{n_exit[worst] * dt_s:.3g} s needs at least {_MIN_SAMPLES_ON_HUMP} "
                          f"samples on the hump")
-    # Rows one after another (a queued vehicle's crossing can be far longer than the others).
-    rows = [np.asarray(r, dtype=float) for r in road_z_m]
-    row_lengths = np.array([len(r) for r in rows], dtype=np.int64)
-    offsets = np.concatenate([[0], np.cumsum(row_lengths)[:-1]]).astype(np.int64)
-    road = np.concatenate(rows) if rows else np.zeros(0)
     # An even stride puts each coarse sample exactly in the middle of its interval.
     stride = max(2 * int(round(_FREE_DT_S / (2 * dt_s))), 2)
     tail = int(np.ceil(model.tail_s / dt_s))
@@ -402,8 +408,7 @@ def constant_speed(profile: Profile, vehicle: QuarterCar, speed_ms, dt_s=DEFAULT
     starts = np.cumsum(counts) - counts
     step = np.arange(counts.sum()) - np.repeat(starts, counts)
     road = profile.z(np.repeat(speeds * dt_s, counts) * step)
-    return evaluate_road_input(vehicle, np.split(road, starts[1:]), n_exit, dt_s,
-                               keep_histories)
+    return _evaluate_flat_road(vehicle, road, starts, counts, n_exit, dt_s, keep_histories)
 
 
 @dataclass(frozen=True)
@@ -419,33 +424,142 @@ class SpeedTrace:
 
 def speed_traces(profile: Profile, vehicle: QuarterCar, traces, dt_s=DEFAULT_DT_S,
                  keep_histories=False) -> RideResult:
-    """Crossings of ``profile`` along measured or simulated ``traces`` (:class:`SpeedTrace`),
-    e.g. a vehicle that brakes on the hump. Between trace points the position follows the cubic
-    Hermite curve of positions and speeds (exact for constant acceleration)."""
-    positions, n_exit = [], []
-    for trace in traces:
-        t, x, v = (np.asarray(a, dtype=float) for a in (trace.time_s, trace.position_m,
-                                                        trace.speed_ms))
-        if not (x[0] <= 0 and x[-1] >= profile.length_m):
-            raise ValueError(f"a trace must run from before the hump (x <= 0) to past it "
-                             f"(x >= {profile.length_m} m); it spans {x[0]:.2f}..{x[-1]:.2f} m")
-        keep = np.concatenate([[True], np.diff(t) > 0])
-        t, x, v = t[keep], x[keep], np.maximum(v[keep], 0.0)
-        t_entry, t_exit = (_crossing_time(t, x, v, target) for target in (0.0, profile.length_m))
-        n = int(np.ceil((t_exit - t_entry) / dt_s))
-        positions.append(np.clip(_hermite(t, x, v, t_entry + dt_s * np.arange(n + 1)), 0.0,
-                                 None))
-        n_exit.append(n)
-    # One vectorised profile evaluation for the whole batch, split back into rows.
-    lengths = [len(p) for p in positions]
-    road = np.split(profile.z(np.concatenate(positions)), np.cumsum(lengths)[:-1])
-    return evaluate_road_input(vehicle, road, n_exit, dt_s, keep_histories)
+    """Crossings of ``profile`` along measured or simulated ``traces`` (:class:`SpeedTrace`,
+    or anything with its three fields as arrays or lists), e.g. a vehicle that brakes on the
+    hump. Between trace points the position follows the cubic
+    Hermite curve of positions and speeds (exact for constant acceleration); samples at a time
+    that does not increase are dropped and negative speeds are taken as 0. Each crossing is
+    sampled every ``dt_s`` [s] from the path's arrival at the leading edge."""
+    positions, starts, row_lengths, n_exit = _trace_positions(traces, profile.length_m, dt_s)
+    return _evaluate_flat_road(vehicle, profile.z(positions), starts, row_lengths, n_exit, dt_s,
+                               keep_histories)
 
 
+def _trace_positions(traces, length_m, dt_s):
+    """The wheel's positions [m] along each trace's Hermite path every ``dt_s`` [s] from its
+    entry time (x = 0) to the first sample time at or after its exit time (x = ``length_m``
+    [m]), all traces in one array. Returns (positions, starts, row_lengths, n_exit): trace
+    i's ``row_lengths[i] = n_exit[i] + 1`` positions begin at ``starts[i]``."""
+    samples, offsets, kept, kinematics = _prepare_traces(traces, length_m)
+    n_exit = np.ceil((kinematics.exit_time_s - kinematics.entry_time_s) / dt_s).astype(np.int64)
+    row_lengths = n_exit + 1
+    starts = np.cumsum(row_lengths) - row_lengths
+    positions = np.empty(int(row_lengths.sum()))
+    _hermite_kernel(samples, offsets, kept, kinematics.entry_time_s, float(dt_s), starts,
+                    row_lengths, positions)
+    return positions, starts, row_lengths, n_exit
+
+
+@dataclass(frozen=True)
+class TraceKinematics:
+    """Kinematics of speed traces over a hump of length L [m], arrays of one value per trace.
+
+    ``entry_time_s``, ``exit_time_s`` [s]: when the path of :func:`speed_traces` (the cubic
+    Hermite curve of the trace's positions and speeds) reaches x = 0 and x = L.
+    ``min_speed_ms`` [m/s]: the lowest speed on the hump, of the speeds interpolated linearly in
+    position at x = 0 and x = L and the trace's speeds at positions strictly inside (0, L).
+    """
+
+    entry_time_s: np.ndarray
+    exit_time_s: np.ndarray
+    min_speed_ms: np.ndarray
+
+
+def trace_kinematics(traces, length_m) -> TraceKinematics:
+    """Entry and exit times and minimum speed (:class:`TraceKinematics`) of ``traces``
+    (:class:`SpeedTrace`) over a hump ``length_m`` [m] long, the traces prepared as in
+    :func:`speed_traces`."""
+    return _prepare_traces(traces, length_m)[3]
+
+
+_CROSSING_GRID = 64  # intervals of a trace step searched for a crossing: see _crossing_time
+
+
+def _prepare_traces(traces, length_m):
+    """Check ``traces`` and prepare them, laid one after another, in one compiled pass.
+
+    Returns ``samples`` [3, N] (times [s], positions [m], speeds [m/s]; trace i's prepared
+    samples are columns ``offsets[i]`` to ``offsets[i] + kept[i]``), ``offsets``, ``kept`` and
+    the :class:`TraceKinematics`.
+    """
+    length_m = float(length_m)
+    traces = list(traces)
+    columns = [[getattr(trace, name) for trace in traces]
+               for name in ("time_s", "position_m", "speed_ms")]
+    counts = np.array([[len(a) for a in column] for column in columns],
+                      dtype=np.int64).reshape(3, -1)
+    if np.any(counts != counts[0]) or np.any(counts[0] == 0):
+        raise ValueError("a trace needs as many times as positions and speeds, at least one")
+    t, x, v = (np.concatenate(column, dtype=float) if traces else np.zeros(0)
+               for column in columns)
+    counts = counts[0]
+    offsets = np.cumsum(counts) - counts
+    first, last = x[offsets], x[offsets + counts - 1]
+    outside = ~((first <= 0) & (last >= length_m))
+    if np.any(outside):
+        i = int(np.argmax(outside))
+        raise ValueError(f"a trace must run from before the hump (x <= 0) to past it "
+                         f"(x >= {length_m} m); it spans {first[i]:.2f}..{last[i]:.2f} m")
+    samples = np.empty((3, len(t)))
+    kept = np.empty(len(traces), dtype=np.int64)
+    kinematics = np.empty((3, len(traces)))
+    _trace_kernel(t, x, v, offsets, counts, length_m, samples, kept, kinematics)
+    if np.any(kept < 2):
+        raise ValueError("a trace needs samples at two or more increasing times")
+    return samples, offsets, kept, TraceKinematics(*kinematics)
+
+
+@numba.njit(cache=True)
+def _trace_kernel(t, x, v, offsets, counts, length_m, samples, kept, kinematics):
+    """Per trace i (``counts[i]`` samples from ``offsets[i]`` of times ``t`` [s], positions
+    ``x`` [m], speeds ``v`` [m/s]): the samples at increasing times, speeds clamped at 0, into
+    ``samples`` from ``offsets[i]`` (``kept[i]`` of them), then ``kinematics[:, i]`` = entry
+    time [s], exit time [s] and minimum speed [m/s] over a hump ``length_m`` [m] long
+    (:class:`TraceKinematics`); NaN for a trace of fewer than two kept samples."""
+    grid = np.empty((2, _CROSSING_GRID + 1))
+    for i in range(offsets.shape[0]):
+        start = offsets[i]
+        n = 0
+        for j in range(start, start + counts[i]):
+            # A repeated time (a stop recorded twice, say) would make an empty Hermite
+            # interval: the first sample at that time is kept.
+            if n == 0 or t[j] > samples[0, start + n - 1]:
+                samples[0, start + n] = t[j]
+                samples[1, start + n] = x[j]
+                samples[2, start + n] = max(v[j], 0.0)
+                n += 1
+        kept[i] = n
+        if n < 2:
+            kinematics[:, i] = np.nan
+            continue
+        tk, xk, vk = (samples[0, start:start + n], samples[1, start:start + n],
+                      samples[2, start:start + n])
+        kinematics[0, i] = _crossing_time(tk, xk, vk, 0.0, grid)
+        kinematics[1, i] = _crossing_time(tk, xk, vk, length_m, grid)
+        lowest = min(_speed_at(xk, vk, 0.0), _speed_at(xk, vk, length_m))
+        for j in range(n):
+            if 0.0 < xk[j] < length_m:
+                lowest = min(lowest, vk[j])
+        kinematics[2, i] = lowest
+
+
+@numba.njit(cache=True)
+def _hermite_kernel(samples, offsets, kept, entry_time, dt, starts, row_lengths, positions):
+    """Positions [m] of the Hermite path of each prepared trace (:func:`_prepare_traces`) at
+    ``entry_time[i] + dt k`` [s], k < ``row_lengths[i]``, into ``positions`` from
+    ``starts[i]``; clipped at 0 (the grid's first sample may land a hair before the edge)."""
+    for i in range(offsets.shape[0]):
+        start, stop = offsets[i], offsets[i] + kept[i]
+        t, x, v = samples[0, start:stop], samples[1, start:stop], samples[2, start:stop]
+        for k in range(row_lengths[i]):
+            positions[starts[i] + k] = max(_hermite(t, x, v, entry_time[i] + dt * k), 0.0)
+
+
+@numba.njit(cache=True)
 def _hermite(t, x, v, query):
     """Cubic Hermite interpolation [m] of positions ``x`` [m] with slopes ``v`` [m/s] at
-    increasing times ``t`` [s], evaluated at ``query`` [s] (within [t[0], t[-1]])."""
-    k = np.clip(np.searchsorted(t, query, side="right") - 1, 0, len(t) - 2)
+    increasing times ``t`` [s], evaluated at ``query`` [s] (extrapolated by the end cubics)."""
+    k = min(max(np.searchsorted(t, query, side="right") - 1, 0), t.shape[0] - 2)
     h = t[k + 1] - t[k]
     s = (query - t[k]) / h
     h00, h10 = (1 + 2 * s) * (1 - s) ** 2, s * (1 - s) ** 2
@@ -453,21 +567,36 @@ def _hermite(t, x, v, query):
     return h00 * x[k] + h10 * h * v[k] + h01 * x[k + 1] + h11 * h * v[k + 1]
 
 
-def _crossing_time(t, x, v, target_m):
+@numba.njit(cache=True)
+def _crossing_time(t, x, v, target_m, grid):
     """First time [s] the Hermite path reaches ``target_m`` [m]: inside the trace interval
     where it is crossed, on a grid of 1/64 of the interval, then linearly (the path is
-    nearly straight over 1/64 of a SUMO step: the error is far below a microsecond)."""
-    k = int(np.searchsorted(x, target_m, side="left"))
-    k = min(max(k, 1), len(t) - 1)
-    grid = np.linspace(t[k - 1], t[k], 65)
-    path = _hermite(t, x, v, grid)
-    j = int(np.searchsorted(path, target_m, side="left"))
+    nearly straight over 1/64 of a SUMO step: the error is far below a microsecond).
+    ``grid`` [2, 65] is scratch space."""
+    k = min(max(np.searchsorted(x, target_m), 1), t.shape[0] - 1)
+    step = (t[k] - t[k - 1]) / _CROSSING_GRID
+    for j in range(_CROSSING_GRID + 1):
+        grid[0, j] = t[k] if j == _CROSSING_GRID else j * step + t[k - 1]  # as np.linspace
+        grid[1, j] = _hermite(t, x, v, grid[0, j])
+    j = np.searchsorted(grid[1], target_m)
     if j == 0:
-        return grid[0]
-    if j >= len(grid):
-        return grid[-1]
-    return grid[j - 1] + (target_m - path[j - 1]) / max(path[j] - path[j - 1], 1e-300) * (
-        grid[j] - grid[j - 1])
+        return grid[0, 0]
+    if j > _CROSSING_GRID:
+        return grid[0, _CROSSING_GRID]
+    return grid[0, j - 1] + (target_m - grid[1, j - 1]) / max(
+        grid[1, j] - grid[1, j - 1], 1e-300) * (grid[0, j] - grid[0, j - 1])
+
+
+@numba.njit(cache=True)
+def _speed_at(x, v, target_m):
+    """Speed [m/s] interpolated linearly in position at ``target_m`` [m], constant past the
+    ends (as ``np.interp``)."""
+    k = min(max(np.searchsorted(x, target_m, side="right"), 1), x.shape[0] - 1)
+    span = x[k] - x[k - 1]
+    if not span > 0.0:
+        return v[k]
+    fraction = min(max((target_m - x[k - 1]) / span, 0.0), 1.0)
+    return v[k - 1] + fraction * (v[k] - v[k - 1])
 
 
 def rigid_peaks(profile: Profile, speed_ms):

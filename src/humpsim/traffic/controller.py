@@ -1,27 +1,32 @@
 """The libsumo loop: each driver's response to the humps, and the capture of every crossing.
 
-Cost scales with the vehicles near humps, not with all vehicles. When a vehicle departs, the
-humps on its route and their distances ahead (``vehicle.getDrivingDistance``, through
-junctions) are noted once; the vehicle is then left alone until it can be near the first of
-them (a wake-up time from the distance and a generous speed), looked at again, and only
-followed step by step from its activation distance ahead of a hump (its braking distance
-plus a margin, at least ``approach_m``) until its rear has left the hump.
+Cost scales with the crossings, not with the vehicles or the steps. When a vehicle departs,
+the humps on its route and the odometer readings at their leading edges
+(``vehicle.getDrivingDistance``, through junctions) are noted once. From then on the vehicle
+is only looked at ("visited") when something can happen: each visit reads its odometer and
+speed, acts, and schedules the next visit at the earliest time the next event can come, from
+the distance to it and a bound on the vehicle's speed. Per (vehicle, hump) pair the events are:
 
-Per (vehicle, hump) pair, while followed:
-
-- position relative to the hump's leading edge, x = odometer - odometer at the leading edge
-  (valid across edges, junctions and lane changes);
-- a trace (time, x, speed) until the vehicle's rear has left the hump;
-- with control on, the driver's speed envelope: decelerate at the driver's rate to its crossing
-  speed at x = 0 and hold it until the rear has cleared the hump (``vehicle.setSpeed`` every
-  step), then one ``vehicle.slowDown`` back to the desired speed at the driver's rate, after
-  which SUMO takes the vehicle back. Both keep SUMO's safe-speed checks (speed mode default),
-  so queues, leaders and junctions still bound the speed. Where several humps overlap the
-  lowest envelope wins.
+- the approach point (``approach_m`` ahead of the leading edge): two visits one step apart
+  straddle it, and the approach speed is interpolated between them (hump run only);
+- the trace: from the visit before the front can reach the leading edge until the front has
+  passed the trailing edge, every SUMO step: (time, x, speed) with x = odometer - odometer at
+  the leading edge (valid across edges, junctions and lane changes);
+- with control on, the driver's speed envelope (decelerate at the driver's rate to the
+  crossing speed at the leading edge, hold it until the rear has cleared the hump) as three
+  speed orders: one ``vehicle.slowDown`` to the crossing speed at the braking point, one
+  ``vehicle.setSpeed`` holding it from where that ends, and one ``vehicle.slowDown`` back to
+  the desired speed at the driver's rate once the rear is clear, after which SUMO takes the
+  vehicle back. All keep SUMO's safe-speed checks (speed mode default), so queues, leaders and
+  junctions still bound the speed. A vehicle held up by a leader brakes later, from its own
+  speed; one that falls well below the envelope before reaching the hump is let go and brakes
+  again when it catches up with the envelope. Humps are taken one at a time in route order: a
+  hump closer behind another than its braking distance is braked for, harder, once the rear
+  has cleared the first.
 
 Teleported vehicles lose their open traces (counted) and are planned anew where they reappear;
 vehicles still short of a hump's trailing edge at the end are counted, as are vehicles that
-arrive before it. A rerouted vehicle is checked again when it is woken.
+arrive before it. A rerouted vehicle is checked again before its trace starts.
 """
 
 from __future__ import annotations
@@ -35,14 +40,30 @@ import numpy as np
 
 from . import driver as driver_model
 
-_WAKE_SPEED_FACTOR = 1.5  # wake-ups assume vehicles up to 1.5 times their desired speed
-_FOLLOW_MARGIN_S = 2.0  # followed from this long (at the desired speed) before braking starts
+# Visits are scheduled from the distance to the next event at the faster of the vehicle's
+# speed and its desired speed, and come early by this factor: a vehicle on a faster road
+# upstream can go faster than the desired speed at the hump.
+_EARLY = 0.9
+# A trace starts this far [m] (plus two steps of travel) ahead of the leading edge, so that
+# its first sample is ahead of the hump even if the vehicle speeds up.
+_TRACE_LEAD_M = 1.0
+# A vehicle that has braked early (held up by a leader) and is more than this much [m/s]
+# below its envelope when the braking order ends is let go rather than held.
+_BELOW_ENVELOPE_MS = 1.0
+# A hump found this much [m] further ahead than planned when its trace is due: the vehicle
+# was rerouted onto a longer way to it.
+_REROUTED_M = 5.0
+
+_FREE, _BRAKE, _HOLD = "free", "brake", "hold"
+_AHEAD, _RECORDING, _RECORDED = "ahead", "recording", "recorded"
 
 
 @dataclass
 class CrossingTrace:
     """One vehicle's passage over one hump: ``time_s``, ``position_m`` (front of the vehicle
-    relative to the hump's leading edge), ``speed_ms``; plus who and what."""
+    relative to the hump's leading edge), ``speed_ms``, from just ahead of the hump until the
+    front has passed its trailing edge; the approach speed ``approach_m`` upstream (NaN where
+    the vehicle was first seen closer); plus who and what."""
 
     vehicle_id: str
     vtype: str
@@ -53,6 +74,7 @@ class CrossingTrace:
     target_speed_ms: float
     desired_speed_ms: float
     length_m: float
+    approach_speed_ms: float = math.nan
     time_s: list = field(default_factory=list)
     position_m: list = field(default_factory=list)
     speed_ms: list = field(default_factory=list)
@@ -65,7 +87,8 @@ class CaptureCounts:
     teleported: int = 0
     unfinished_at_end: int = 0
     arrived_before_exit: int = 0
-    off_route: int = 0  # no longer ahead when followed: rerouted, or past it before a wake-up
+    off_route: int = 0  # no longer ahead when its trace was due: rerouted
+    seen_too_late: int = 0  # already past the leading edge when its trace was due
 
 
 @dataclass
@@ -75,23 +98,42 @@ class _Driver:
     accel_ms2: float
     speed_factor: float
     max_speed_ms: float
+    max_accel_ms2: float  # the faster of the driver's rate and the vType's
     length_m: float
     vtype: str
     vclass: str
     ride_class: str
     emergency: bool
+    crossing_speed_ms: dict = field(default_factory=dict)  # per envelope: its max speed
 
 
-@dataclass
-class _Pending:
-    """A hump ahead on a vehicle's route, not yet followed, with the driver's plan for it:
-    desired and crossing speed [m/s], and the distance ahead [m] to start following from."""
+@dataclass(eq=False)
+class _Pair:
+    """A hump on a vehicle's route: where its leading edge is on the vehicle's odometer [m],
+    the driver's desired and crossing speeds there [m/s], the trace, and how far it has got."""
 
     hump: object
-    odometer_at_entry_m: float
+    entry_m: float
     desired_ms: float
     target_ms: float
-    reach_m: float
+    trace: CrossingTrace
+    state: str = _AHEAD
+    approach_done: bool = False
+    before_approach: tuple | None = None  # (x [m], speed [m/s]) one step ahead of it
+
+    @property
+    def slows(self):
+        return self.target_ms < self.desired_ms
+
+
+@dataclass(eq=False)
+class _Vehicle:
+    driver: _Driver
+    pairs: list
+    mode: str = _FREE
+    mode_pair: _Pair | None = None
+    brake_until_s: float = 0.0
+    due_s: float = -math.inf  # the time of its one valid entry in the visit queue
 
 
 class HumpController:
@@ -114,9 +156,10 @@ class HumpController:
     net : sumolib.net.Net
         The network, for the lane speeds at the humps.
     approach_m : float
-        Every trace starts at least this far ahead of the hump [m] (approach speed).
+        Where the approach speed is read, ahead of the leading edge [m] (hump run only).
     radius_m : float
-        Drivers see a hump from at most this far along the road [m].
+        Drivers see a hump from at most this far along the road [m]: nobody starts braking
+        earlier.
     """
 
     def __init__(self, sumo, humps, ride_class_of, vehicle_of, model, seed, control, net,
@@ -136,14 +179,9 @@ class HumpController:
         for hump in humps:
             self._humps_on_edge.setdefault(hump.edge_id, []).append(hump)
         self._lane_speed = {h.id: net.getLane(h.lane_id).getSpeed() for h in humps}
-        self._pending: dict[str, list[_Pending]] = {}
-        self._wake: list[tuple[float, str]] = []
-        # vehicle -> hump -> [trace, odometer at the leading edge, still recording]
-        self._followed: dict[str, dict[str, list]] = {}
-        self._drivers: dict[str, _Driver] = {}
-        self._controlled: set[str] = set()
-        self._release_to: dict[str, tuple[float, float]] = {}  # desired, last speed [m/s]
-        self._teleporting: set[str] = set()
+        self._vehicles: dict[str, _Vehicle] = {}
+        self._visits: list[tuple[float, str]] = []
+        self._teleporting: dict[str, list] = {}  # vehicle -> pairs ahead, re-planned on return
         self._held: set[str] = set()  # teleporting under a speed order, released on return
         self._envelopes = {}
         self._step_s = sumo.simulation.getDeltaT()
@@ -154,83 +192,38 @@ class HumpController:
         sumo = self.sumo
         now = sumo.simulation.getTime()
         for vehicle_id in sumo.simulation.getStartingTeleportIDList():
-            self._teleporting.add(vehicle_id)
-            for _, _, recording in self._followed.pop(vehicle_id, {}).values():
-                self.counts.teleported += recording
-            self._release_to.pop(vehicle_id, None)
-            if vehicle_id in self._controlled:
-                self._controlled.discard(vehicle_id)
-                self._held.add(vehicle_id)  # SUMO keeps its speed order through the jump
+            self._teleport_starts(vehicle_id)
         for vehicle_id in sumo.simulation.getEndingTeleportIDList():
-            self._teleporting.discard(vehicle_id)
+            pending = self._teleporting.pop(vehicle_id, None)
             if vehicle_id in self._held:
                 self._held.discard(vehicle_id)
                 sumo.vehicle.setSpeed(vehicle_id, -1.0)  # its hump is behind it now
-            self._plan(vehicle_id, now, self._pending.pop(vehicle_id, []))
+            if pending:
+                self._plan(vehicle_id, now, pending)
         for vehicle_id in sumo.simulation.getArrivedIDList():
             self._arrived(vehicle_id)
         for vehicle_id in sumo.simulation.getDepartedIDList():
             self._plan(vehicle_id, now, None)
-        while self._wake and self._wake[0][0] <= now + 1e-9:
-            _, vehicle_id = heapq.heappop(self._wake)
-            self._wake_up(vehicle_id, now)
-        commands: dict[str, float] = {}
-        getters = sumo.vehicle
-        finished_vehicles = []
-        for vehicle_id, followed in self._followed.items():
-            speed = getters.getSpeed(vehicle_id)
-            odometer = getters.getDistance(vehicle_id)
-            done = []
-            for hump_id, pair in followed.items():
-                trace, odometer_at_entry, recording = pair
-                hump = self.humps[hump_id]
-                x = odometer - odometer_at_entry
-                if recording:
-                    trace.time_s.append(now)
-                    trace.position_m.append(x)
-                    trace.speed_ms.append(speed)
-                    if x >= hump.profile.length_m + trace.length_m:  # the rear is clear
-                        self.finished.append(trace)
-                        pair[2] = False
-                envelope = self._speed_envelope(trace, hump, x, speed) \
-                    if self.control and pair[2] else None
-                if envelope is not None and envelope < commands.get(vehicle_id, math.inf):
-                    commands[vehicle_id] = envelope  # the lowest envelope wins, and its
-                    self._release_to[vehicle_id] = (trace.desired_speed_ms, speed)  # release
-                elif not pair[2]:
-                    done.append(hump_id)  # recorded and cleared: the release does the rest
-            for hump_id in done:
-                del followed[hump_id]
-            if not followed:
-                finished_vehicles.append(vehicle_id)
-        for vehicle_id in finished_vehicles:
-            del self._followed[vehicle_id]
-        if self.control:
-            self._command(commands)
+        visits = self._visits
+        due = now + 1e-6
+        while visits and visits[0][0] <= due:
+            time_s, vehicle_id = heapq.heappop(visits)
+            vehicle = self._vehicles.get(vehicle_id)
+            if vehicle is not None and vehicle.due_s == time_s:  # else superseded
+                self._visit(vehicle_id, vehicle, now)
 
     def finish(self):
-        """Count the traces still open at the end (excluded); keep those whose front wheel
-        has left the hump (complete for the quarter car, which models that wheel)."""
-        for vehicle_id in list(self._followed):
-            self._close(vehicle_id, "unfinished_at_end")
-        self.counts.unfinished_at_end += sum(len(p) for p in self._pending.values())
-
-    def _close(self, vehicle_id, reason):
-        """Stop following a vehicle: keep traces past the trailing edge, count the others."""
-        for trace, _, recording in self._followed.pop(vehicle_id, {}).values():
-            if not recording:
-                continue
-            if trace.position_m and trace.position_m[-1] >= \
-                    self.humps[trace.hump_id].profile.length_m:
-                self.finished.append(trace)
-            else:
-                setattr(self.counts, reason, getattr(self.counts, reason) + 1)
+        """Count the pairs not yet past their hump's trailing edge at the end (excluded)."""
+        for vehicle in self._vehicles.values():
+            self.counts.unfinished_at_end += sum(p.state != _RECORDED for p in vehicle.pairs)
+        self.counts.unfinished_at_end += sum(len(p) for p in self._teleporting.values())
+        self._vehicles.clear()
 
     # -- planning ------------------------------------------------------------------------
 
     def _plan(self, vehicle_id, now, pending):
         """Note the humps ahead on the vehicle's route (or re-measure ``pending`` ones after a
-        teleport) and schedule its first wake-up."""
+        teleport) and visit it now."""
         sumo = self.sumo
         if pending is None:
             route = sumo.vehicle.getRoute(vehicle_id)
@@ -242,81 +235,40 @@ class HumpController:
             return
         odometer = sumo.vehicle.getDistance(vehicle_id)
         driver = self._driver(vehicle_id)
-        ahead = []
+        pairs = []
         for hump in candidates:
             distance = sumo.vehicle.getDrivingDistance(vehicle_id, hump.edge_id, hump.pos_m)
             if distance >= 0:  # libsumo's INVALID_DOUBLE_VALUE (-2^30): not ahead on the route
-                desired = self._desired_speed(driver, hump)
+                desired = min(self._lane_speed[hump.id] * driver.speed_factor,
+                              driver.max_speed_ms)
                 target = self._target_speed(driver, hump, desired)
-                ahead.append(_Pending(hump, odometer + distance, desired, target,
-                                      self._activation_distance(driver, desired, target)))
-            elif pending is not None:
-                self.counts.teleported += 1  # jumped over while teleported
-        if ahead:
-            self._pending[vehicle_id] = ahead
-            heapq.heappush(self._wake, (now, vehicle_id))
-
-    def _wake_up(self, vehicle_id, now):
-        """Start following the humps the vehicle is now close to; schedule the next look."""
-        pending = self._pending.get(vehicle_id)
-        if not pending or vehicle_id in self._teleporting:
-            return
-        sumo = self.sumo
-        odometer = sumo.vehicle.getDistance(vehicle_id)
-        speed = sumo.vehicle.getSpeed(vehicle_id)
-        driver = self._driver(vehicle_id)
-        still, next_wake = [], np.inf
-        for item in pending:
-            hump, desired, target, reach = item.hump, item.desired_ms, item.target_ms, item.reach_m
-            remaining = item.odometer_at_entry_m - odometer
-            if remaining <= reach:
-                # Measure again: a rerouted vehicle may no longer pass this hump.
-                distance = sumo.vehicle.getDrivingDistance(vehicle_id, hump.edge_id, hump.pos_m)
-                if distance < 0:
-                    self.counts.off_route += 1
-                    continue
                 trace = CrossingTrace(vehicle_id, driver.vtype, driver.vclass,
                                       driver.ride_class, hump.id, driver.emergency, target,
                                       desired, driver.length_m)
-                self._followed.setdefault(vehicle_id, {})[hump.id] = [trace, odometer + distance,
-                                                                      True]
-            else:
-                still.append(item)
-                # A vehicle on a faster road upstream may go faster than on the hump's lane.
-                fast = _WAKE_SPEED_FACTOR * max(desired, speed, 1.0)
-                next_wake = min(next_wake, now + (remaining - reach) / fast)
-        if still:
-            self._pending[vehicle_id] = still
-            heapq.heappush(self._wake, (max(next_wake, now + self._step_s), vehicle_id))
-        else:
-            del self._pending[vehicle_id]
-
-    def _activation_distance(self, driver, desired, target):
-        """How far ahead of a hump [m] the vehicle is followed: its braking distance plus a
-        margin, at least the approach-speed distance, at most the radius."""
-        braking = (desired**2 - target**2) / (2 * driver.decel_ms2) if self.control else 0.0
-        return min(self.radius_m, max(self.approach_m, braking + _FOLLOW_MARGIN_S * desired))
+                pairs.append(_Pair(hump, odometer + distance, desired, target, trace))
+            elif pending is not None:
+                self.counts.teleported += 1  # jumped over while teleported
+        if pairs:
+            pairs.sort(key=lambda p: p.entry_m)
+            vehicle = _Vehicle(driver, pairs, due_s=now)
+            self._vehicles[vehicle_id] = vehicle
+            heapq.heappush(self._visits, (now, vehicle_id))
 
     def _driver(self, vehicle_id):
-        if vehicle_id not in self._drivers:
-            sumo = self.sumo
-            vtype = sumo.vehicle.getTypeID(vehicle_id)
-            vclass = sumo.vehicle.getVehicleClass(vehicle_id)
-            ride_class = self.ride_class_of(vtype, vclass)
-            emergency = vclass == "emergency"
-            rng = np.random.default_rng([self.seed, zlib.crc32(vehicle_id.encode())])
-            drawn = driver_model.draw_drivers(self.model, rng, 1, ride_class=ride_class,
-                                              emergency=emergency)
-            self._drivers[vehicle_id] = _Driver(
-                float(drawn.tolerance_g[0]), float(drawn.decel_ms2[0]),
-                float(drawn.accel_ms2[0]), sumo.vehicle.getSpeedFactor(vehicle_id),
-                sumo.vehicle.getMaxSpeed(vehicle_id), sumo.vehicle.getLength(vehicle_id),
-                vtype, vclass, ride_class, emergency)
-        return self._drivers[vehicle_id]
-
-    def _desired_speed(self, driver, hump):
-        """SUMO's free speed on the hump's lane [m/s]: limit x speed factor, capped by vType."""
-        return min(self._lane_speed[hump.id] * driver.speed_factor, driver.max_speed_ms)
+        sumo = self.sumo
+        vtype = sumo.vehicle.getTypeID(vehicle_id)
+        vclass = sumo.vehicle.getVehicleClass(vehicle_id)
+        ride_class = self.ride_class_of(vtype, vclass)
+        emergency = vclass == "emergency"
+        rng = np.random.default_rng([self.seed, zlib.crc32(vehicle_id.encode())])
+        drawn = driver_model.draw_drivers(self.model, rng, 1, ride_class=ride_class,
+                                          emergency=emergency)
+        accel = float(drawn.accel_ms2[0])
+        return _Driver(float(drawn.tolerance_g[0]), float(drawn.decel_ms2[0]), accel,
+                       sumo.vehicle.getSpeedFactor(vehicle_id),
+                       sumo.vehicle.getMaxSpeed(vehicle_id),
+                       max(accel, sumo.vehicle.getAccel(vehicle_id)),
+                       sumo.vehicle.getLength(vehicle_id), vtype, vclass, ride_class, emergency)
 
     def _target_speed(self, driver, hump, desired):
         """The driver's crossing speed [m/s]; the desired speed in the baseline."""
@@ -326,46 +278,203 @@ class HumpController:
         if key not in self._envelopes:
             self._envelopes[key] = driver_model.acceleration_envelope(
                 hump.profile, self.vehicle_of(driver.ride_class))
-        # Non-compliant drivers are in the draw already: a much higher tolerance.
-        return float(driver_model.crossing_speed_kmh(self._envelopes[key], driver.tolerance_g,
-                                                     desired * 3.6)) / 3.6
+        envelope = self._envelopes[key]
+        if id(envelope) not in driver.crossing_speed_ms:  # humps of one design share it
+            # Non-compliant drivers are in the draw already: a much higher tolerance.
+            driver.crossing_speed_ms[id(envelope)] = float(
+                envelope.max_speed_kmh(driver.tolerance_g)) / 3.6
+        return min(desired, driver.crossing_speed_ms[id(envelope)])
+
+    # -- visits --------------------------------------------------------------------------
+
+    def _visit(self, vehicle_id, vehicle, now):
+        """Look at one vehicle: extend its traces, act on its speed, schedule the next visit."""
+        getters = self.sumo.vehicle
+        odometer = getters.getDistance(vehicle_id)
+        speed = getters.getSpeed(vehicle_id)
+        driver = vehicle.driver
+        step = self._step_s
+        # How far the vehicle can get in the next step, and a bound on its speed until later.
+        reach = (speed + driver.max_accel_ms2 * step) * step
+        next_visit = math.inf
+        for pair in list(vehicle.pairs):
+            hump = pair.hump
+            x = odometer - pair.entry_m
+            fast = max(speed, pair.desired_ms, 1.0)
+            if pair.state == _RECORDING:
+                self._record(pair, now, x, speed)
+                if pair.state == _RECORDING:
+                    next_visit = now + step
+            elif pair.state == _AHEAD:
+                if not pair.approach_done:
+                    next_visit = min(next_visit, self._approach(pair, now, x, speed, reach,
+                                                                fast))
+                if -x <= 2 * reach + _TRACE_LEAD_M:
+                    if not self._start_trace(vehicle_id, vehicle, pair, now, odometer, speed):
+                        continue
+                    next_visit = now + step  # recording, or re-measured after a reroute
+                else:
+                    wait = (-x - 2 * reach - _TRACE_LEAD_M) / fast
+                    next_visit = min(next_visit, now + _EARLY * wait)
+            if pair.state == _RECORDED:
+                # Kept only while the driver holds its crossing speed for it.
+                rear_clear = hump.profile.length_m + driver.length_m - x
+                if rear_clear <= 0 or vehicle.mode_pair is not pair:
+                    vehicle.pairs.remove(pair)
+                else:
+                    next_visit = min(next_visit, now + rear_clear / max(speed, pair.target_ms,
+                                                                        0.5))
+        if self.control:
+            next_visit = min(next_visit, self._control(vehicle_id, vehicle, now, odometer,
+                                                       speed, reach))
+        if not vehicle.pairs and vehicle.mode == _FREE:
+            del self._vehicles[vehicle_id]
+            return
+        next_visit = max(next_visit, now + step)
+        vehicle.due_s = next_visit
+        heapq.heappush(self._visits, (next_visit, vehicle_id))
+
+    def _approach(self, pair, now, x, speed, reach, fast):
+        """Read the approach speed where the vehicle passes ``approach_m`` ahead of the hump:
+        interpolated between the visits one step before and after. Returns the next visit."""
+        if not self.control:  # the baseline's approach speed is not used
+            pair.approach_done = True
+            return math.inf
+        to_go = -self.approach_m - x
+        if to_go <= 0:
+            if pair.before_approach is not None:
+                x0, v0 = pair.before_approach
+                pair.trace.approach_speed_ms = v0 + (speed - v0) * (-self.approach_m - x0) / (
+                    x - x0)
+            pair.approach_done = True  # first seen closer: NaN
+            return math.inf
+        if to_go <= reach:
+            pair.before_approach = (x, speed)
+            return now + self._step_s
+        return now + _EARLY * (to_go - reach) / fast
+
+    def _start_trace(self, vehicle_id, vehicle, pair, now, odometer, speed):
+        """Check the hump is still ahead on the route (rerouting) and take the trace's first
+        sample. False if the pair was dropped."""
+        expected = pair.entry_m - odometer
+        distance = self.sumo.vehicle.getDrivingDistance(vehicle_id, pair.hump.edge_id,
+                                                        pair.hump.pos_m)
+        if distance < 0:  # not ahead on the route (any more)
+            if expected < 0:
+                self.counts.seen_too_late += 1
+            else:
+                self.counts.off_route += 1
+            self._drop(vehicle_id, vehicle, pair)
+            return False
+        pair.entry_m = odometer + distance
+        if distance > expected + _REROUTED_M:
+            return True  # still ahead, further along a new route: wait for it
+        pair.state = _RECORDING
+        self._record(pair, now, -distance, speed)
+        return True
+
+    def _record(self, pair, now, x, speed):
+        trace = pair.trace
+        trace.time_s.append(now)
+        trace.position_m.append(x)
+        trace.speed_ms.append(speed)
+        if x >= pair.hump.profile.length_m:  # the front wheel has left the hump
+            self.finished.append(trace)
+            pair.state = _RECORDED
+
+    def _drop(self, vehicle_id, vehicle, pair):
+        vehicle.pairs.remove(pair)
+        if vehicle.mode_pair is pair:
+            self._release(vehicle_id, vehicle, pair)
 
     # -- control -------------------------------------------------------------------------
 
-    def _speed_envelope(self, trace, hump, x, speed):
-        """The driver's allowed speed [m/s] at the next step while braking for the hump or
-        holding its crossing speed on it; None where the driver does not slow."""
-        driver = self._drivers[trace.vehicle_id]
-        target, desired = trace.target_speed_ms, trace.desired_speed_ms
-        if target >= desired:
-            return None
-        ahead = x + speed * self._step_s  # where the vehicle will be after this step
-        if ahead >= 0:
-            return target  # on the hump until the rear is clear (the trace ends there)
-        allowed = math.sqrt(target * target - 2 * driver.decel_ms2 * ahead)
-        return allowed if allowed < desired else None
-
-    def _command(self, commands):
-        vehicle = self.sumo.vehicle
-        for vehicle_id, speed in commands.items():
-            vehicle.setSpeed(vehicle_id, float(speed))
-        for vehicle_id in self._controlled - commands.keys():
-            desired, speed = self._release_to.pop(vehicle_id)
-            if vehicle_id not in self._drivers or vehicle_id in self._teleporting:
-                continue
-            accel = self._drivers[vehicle_id].accel_ms2
-            if desired > speed + accel * self._step_s:
-                # Re-accelerate at the driver's rate; SUMO takes the vehicle back after it.
-                vehicle.slowDown(vehicle_id, desired, (desired - speed) / accel)
+    def _control(self, vehicle_id, vehicle, now, odometer, speed, reach):
+        """The driver's speed orders for the hump it is dealing with. Returns the next visit
+        the control needs."""
+        step = self._step_s
+        pair = vehicle.mode_pair
+        if vehicle.mode == _BRAKE and pair not in vehicle.pairs:
+            self._release(vehicle_id, vehicle, pair, speed)  # past it before braking ended
+        elif vehicle.mode == _BRAKE:
+            if now + 1e-6 < vehicle.brake_until_s:
+                return vehicle.brake_until_s
+            x = odometer - pair.entry_m
+            envelope = math.sqrt(pair.target_ms**2 + 2 * vehicle.driver.decel_ms2 * max(-x, 0.0))
+            if -x > 2 * reach and speed < envelope - _BELOW_ENVELOPE_MS:
+                self.sumo.vehicle.setSpeed(vehicle_id, -1.0)  # held up: catch up, brake again
+                vehicle.mode, vehicle.mode_pair = _FREE, None
             else:
-                vehicle.setSpeed(vehicle_id, -1.0)  # hand the vehicle back to SUMO
-        self._controlled = set(commands)
+                self.sumo.vehicle.setSpeed(vehicle_id, pair.target_ms)
+                vehicle.mode = _HOLD
+                return math.inf
+        elif vehicle.mode == _HOLD:
+            if pair in vehicle.pairs:
+                return math.inf  # the rear-clear visit is scheduled with the pair
+            self._release(vehicle_id, vehicle, pair, speed)
+        # Free: the next hump that slows the driver.
+        ahead = next((p for p in vehicle.pairs if p.slows and p.state != _RECORDED), None)
+        if ahead is None:
+            return math.inf
+        driver = vehicle.driver
+        to_go = ahead.entry_m - odometer
+        target, decel = ahead.target_ms, driver.decel_ms2
+        if to_go <= reach:  # on the hump within a step, already slow enough: hold
+            self.sumo.vehicle.setSpeed(vehicle_id, target)
+            vehicle.mode, vehicle.mode_pair = _HOLD, ahead
+            return math.inf
+        if speed > target and to_go - speed * step <= (speed**2 - target**2) / (2 * decel) \
+                and to_go <= self.radius_m:
+            # Linear in time from the current speed to the crossing speed, reached a step
+            # before the leading edge (an even multiple of steps, as SUMO counts them).
+            duration = max(step, math.floor((2 * to_go / (speed + target) - step) / step) * step)
+            self.sumo.vehicle.slowDown(vehicle_id, target, duration)
+            vehicle.mode, vehicle.mode_pair = _BRAKE, ahead
+            vehicle.brake_until_s = now + duration
+            return vehicle.brake_until_s
+        # Not yet: the earliest time the vehicle can reach its braking point. At most at
+        # ``fast`` it covers the distance to the braking point of that speed no sooner than
+        # this; and its speed cannot close the gap to the envelope faster than accelerating
+        # and the envelope's own fall at the driver's rate together.
+        fast = max(speed, ahead.desired_ms, 1.0)
+        braking_m = min(max(fast**2 - target**2, 0.0) / (2 * decel) + fast * step,
+                        self.radius_m)
+        by_distance = _EARLY * (to_go - braking_m) / fast
+        envelope = math.sqrt(target**2 + 2 * decel * to_go)
+        by_speed = (envelope - speed) / (driver.max_accel_ms2 + decel)
+        to_hump = _EARLY * (to_go - reach) / fast
+        return now + min(max(by_distance, by_speed), to_hump)
+
+    def _release(self, vehicle_id, vehicle, pair, speed=None):
+        """Hand the vehicle back: re-accelerate at the driver's rate to its desired speed
+        (SUMO takes it back after that), or at once if it is nearly there."""
+        vehicle.mode, vehicle.mode_pair = _FREE, None
+        if vehicle_id in self._teleporting:
+            return
+        if speed is None:
+            speed = self.sumo.vehicle.getSpeed(vehicle_id)
+        accel = vehicle.driver.accel_ms2
+        if pair.desired_ms > speed + accel * self._step_s:
+            self.sumo.vehicle.slowDown(vehicle_id, pair.desired_ms,
+                                       (pair.desired_ms - speed) / accel)
+        else:
+            self.sumo.vehicle.setSpeed(vehicle_id, -1.0)
+
+    # -- teleports and arrivals ----------------------------------------------------------
+
+    def _teleport_starts(self, vehicle_id):
+        vehicle = self._vehicles.pop(vehicle_id, None)
+        if vehicle is None:
+            return
+        self.counts.teleported += sum(p.state == _RECORDING for p in vehicle.pairs)
+        self._teleporting[vehicle_id] = [p for p in vehicle.pairs if p.state == _AHEAD]
+        if vehicle.mode != _FREE:
+            self._held.add(vehicle_id)  # SUMO keeps its speed order through the jump
 
     def _arrived(self, vehicle_id):
-        self._close(vehicle_id, "arrived_before_exit")
-        self._pending.pop(vehicle_id, None)
-        self._drivers.pop(vehicle_id, None)
-        self._controlled.discard(vehicle_id)
-        self._release_to.pop(vehicle_id, None)
-        self._teleporting.discard(vehicle_id)
+        vehicle = self._vehicles.pop(vehicle_id, None)
+        if vehicle is not None:
+            self.counts.arrived_before_exit += sum(p.state == _RECORDING for p in vehicle.pairs)
+        # Arriving while teleported (jumped past the end of its route): its humps are lost.
+        self.counts.teleported += len(self._teleporting.pop(vehicle_id, ()))
         self._held.discard(vehicle_id)

@@ -168,23 +168,25 @@ def _metadata(scenario, records, crossings):
 # --- per-crossing evaluation ---------------------------------------------------------------
 
 def crossing_speeds(traces, humps) -> pd.DataFrame:
-    """Kinematics of each trace: entry time, minimum and mean speed over the hump [km/h]."""
+    """Kinematics of each trace: entry time [s], minimum and mean speed over the hump [km/h]
+    (:func:`humpsim.ride.trace_kinematics`, all traces over humps of one length at once)."""
+    columns = ["vehicle_id", "hump_id", "entry_time_s", "crossing_speed_min_kmh",
+               "crossing_speed_mean_kmh"]
     lengths = {h.id: h.profile.length_m for h in humps}
-    rows = []
+    by_length: dict[float, list] = {}
     for trace in traces:
-        t, x, v = (np.asarray(a, dtype=float) for a in (trace.time_s, trace.position_m,
-                                                        trace.speed_ms))
-        L = lengths[trace.hump_id]
-        entry, exit_ = np.interp([0.0, L], x, t)
-        on = (x > 0) & (x < L)
-        speeds_on = np.concatenate([np.interp([0.0, L], x, v), v[on]])
-        rows.append({"vehicle_id": trace.vehicle_id, "hump_id": trace.hump_id,
-                     "entry_time_s": entry, "crossing_speed_min_kmh": speeds_on.min() * 3.6,
-                     "crossing_speed_mean_kmh": L / max(exit_ - entry, 1e-9) * 3.6,
-                     "first_seen_m": x[0]})
-    return pd.DataFrame(rows, columns=["vehicle_id", "hump_id", "entry_time_s",
-                                       "crossing_speed_min_kmh", "crossing_speed_mean_kmh",
-                                       "first_seen_m"])
+        by_length.setdefault(lengths[trace.hump_id], []).append(trace)
+    tables = []
+    for length_m, group in by_length.items():
+        kinematics = ride.trace_kinematics(group, length_m)
+        duration_s = np.maximum(kinematics.exit_time_s - kinematics.entry_time_s, 1e-9)
+        tables.append(pd.DataFrame({
+            "vehicle_id": [t.vehicle_id for t in group],
+            "hump_id": [t.hump_id for t in group],
+            "entry_time_s": kinematics.entry_time_s,
+            "crossing_speed_min_kmh": kinematics.min_speed_ms * 3.6,
+            "crossing_speed_mean_kmh": length_m / duration_s * 3.6}))
+    return pd.concat(tables, ignore_index=True) if tables else pd.DataFrame(columns=columns)
 
 
 def evaluate_crossings(traces, humps, scenario) -> pd.DataFrame:
@@ -195,17 +197,13 @@ def evaluate_crossings(traces, humps, scenario) -> pd.DataFrame:
     speeds = crossing_speeds(traces, humps)
     rows = []
     for trace in traces:
-        x = np.asarray(trace.position_m)
-        v = np.asarray(trace.speed_ms)
-        approach = np.interp(-scenario.approach_m, x, v) * 3.6 \
-            if x[0] <= -scenario.approach_m else np.nan
         rows.append({"vehicle_id": trace.vehicle_id, "vtype": trace.vtype,
                      "vclass": trace.vclass, "ride_class": trace.ride_class,
                      "hump_id": trace.hump_id, "design": by_id[trace.hump_id].design,
                      "emergency": trace.emergency,
                      "desired_speed_kmh": trace.desired_speed_ms * 3.6,
                      "target_speed_kmh": trace.target_speed_ms * 3.6,
-                     "approach_speed_kmh": approach})
+                     "approach_speed_kmh": trace.approach_speed_ms * 3.6})
     frame = pd.DataFrame(rows)
     metric_names = ["peak_accel_ms2", "peak_accel_g", "peak_jerk_ms3", "wk_rms_ms2",
                     "mtvv_ms2", "vdv_ms175", "crest_factor", "max_suspension_travel_m",
@@ -221,13 +219,11 @@ def evaluate_crossings(traces, humps, scenario) -> pd.DataFrame:
     groups = frame.groupby(["design", "ride_class"], sort=True).indices
     for (design, ride_class), index in groups.items():
         profile = by_id[frame.hump_id.iloc[index[0]]].profile
-        batch = [ride.SpeedTrace(np.asarray(traces[i].time_s),
-                                 np.asarray(traces[i].position_m),
-                                 np.asarray(traces[i].speed_ms)) for i in index]
-        result = ride.speed_traces(profile, get_vehicle(ride_class), batch)
+        # CrossingTrace has SpeedTrace's fields: time_s, position_m, speed_ms.
+        result = ride.speed_traces(profile, get_vehicle(ride_class), [traces[i] for i in index])
         for name in metric_names:
             metrics[name][index] = getattr(result, name)
-    frame = frame.merge(speeds.drop(columns="first_seen_m"), on=["vehicle_id", "hump_id"])
+    frame = frame.merge(speeds, on=["vehicle_id", "hump_id"])
     # Time gap to the vehicle ahead at the same hump: spot-speed surveys keep free-flowing
     # vehicles (headway of 4-5 s or more) apart from those held up by a leader.
     frame["headway_s"] = frame.sort_values("entry_time_s").groupby("hump_id").entry_time_s.diff()
