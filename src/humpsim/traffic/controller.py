@@ -40,10 +40,6 @@ import numpy as np
 
 from . import driver as driver_model
 
-# Visits are scheduled from the distance to the next event at the faster of the vehicle's
-# speed and its desired speed, and come early by this factor: a vehicle on a faster road
-# upstream can go faster than the desired speed at the hump.
-_EARLY = 0.9
 # A trace starts this far [m] (plus two steps of travel) ahead of the leading edge, so that
 # its first sample is ahead of the hump even if the vehicle speeds up.
 _TRACE_LEAD_M = 1.0
@@ -56,6 +52,20 @@ _REROUTED_M = 5.0
 
 _FREE, _BRAKE, _HOLD = "free", "brake", "hold"
 _AHEAD, _RECORDING, _RECORDED = "ahead", "recording", "recorded"
+
+
+def earliest_arrival_s(distance_m, speed_ms, top_speed_ms, accel_ms2):
+    """The shortest time [s] in which a vehicle at ``speed_ms`` [m/s] can cover
+    ``distance_m`` [m] (0 if not positive), accelerating at no more than ``accel_ms2``
+    [m/s^2] up to no more than ``top_speed_ms`` [m/s]."""
+    if distance_m <= 0:
+        return 0.0
+    top = max(speed_ms, top_speed_ms)
+    accelerating_s = (top - speed_ms) / accel_ms2
+    accelerating_m = (speed_ms + top) / 2 * accelerating_s
+    if distance_m <= accelerating_m:
+        return (math.sqrt(speed_ms**2 + 2 * accel_ms2 * distance_m) - speed_ms) / accel_ms2
+    return accelerating_s + (distance_m - accelerating_m) / max(top, 1e-9)
 
 
 @dataclass
@@ -89,6 +99,21 @@ class CaptureCounts:
     arrived_before_exit: int = 0
     off_route: int = 0  # no longer ahead when its trace was due: rerouted
     seen_too_late: int = 0  # already past the leading edge when its trace was due
+
+
+class _EdgeSpeeds(dict):
+    """Edge id -> its speed limit [m/s] (the fastest lane), read from the network on first use.
+    Internal (junction) edges, absent from sumolib's network, count as 0: netconvert gives
+    their lanes the mean speed of the lanes they join, or less on turns."""
+
+    def __init__(self, net):
+        super().__init__()
+        self._net = net
+
+    def __missing__(self, edge_id):
+        speed = self._net.getEdge(edge_id).getSpeed() if self._net.hasEdge(edge_id) else 0.0
+        self[edge_id] = speed
+        return speed
 
 
 @dataclass
@@ -133,6 +158,9 @@ class _Vehicle:
     mode: str = _FREE
     mode_pair: _Pair | None = None
     brake_until_s: float = 0.0
+    # No faster than this on its route [m/s]: SUMO keeps a vehicle within its lane's speed
+    # limit times its speed factor, and the speed orders never ask for more.
+    top_speed_ms: float = 0.0
     due_s: float = -math.inf  # the time of its one valid entry in the visit queue
 
 
@@ -179,6 +207,7 @@ class HumpController:
         for hump in humps:
             self._humps_on_edge.setdefault(hump.edge_id, []).append(hump)
         self._lane_speed = {h.id: net.getLane(h.lane_id).getSpeed() for h in humps}
+        self._edge_speed = _EdgeSpeeds(net)
         self._vehicles: dict[str, _Vehicle] = {}
         self._visits: list[tuple[float, str]] = []
         self._teleporting: dict[str, list] = {}  # vehicle -> pairs ahead, re-planned on return
@@ -250,7 +279,10 @@ class HumpController:
                 self.counts.teleported += 1  # jumped over while teleported
         if pairs:
             pairs.sort(key=lambda p: p.entry_m)
-            vehicle = _Vehicle(driver, pairs, due_s=now)
+            route = sumo.vehicle.getRoute(vehicle_id) if pending is not None else route
+            top = min(max(self._edge_speed[edge] for edge in route) * driver.speed_factor,
+                      driver.max_speed_ms)
+            vehicle = _Vehicle(driver, pairs, due_s=now, top_speed_ms=top)
             self._vehicles[vehicle_id] = vehicle
             heapq.heappush(self._visits, (now, vehicle_id))
 
@@ -296,11 +328,21 @@ class HumpController:
         step = self._step_s
         # How far the vehicle can get in the next step, and a bound on its speed until later.
         reach = (speed + driver.max_accel_ms2 * step) * step
+        accel, top = driver.max_accel_ms2, vehicle.top_speed_ms
+
+        def earliest(distance_m):  # the time [s] from now the vehicle can be there at the soonest
+            return earliest_arrival_s(distance_m, speed, top, accel)
+
+        # No event of a pair comes before its approach point or its trace's start, whichever
+        # is further upstream: pairs beyond the next visit's horizon are left alone (they are
+        # in route order, so all the rest are too).
+        lead_m = max(self.approach_m, _TRACE_LEAD_M) + 2 * reach
         next_visit = math.inf
-        for pair in list(vehicle.pairs):
-            hump = pair.hump
+        gone, checked = [], False
+        for pair in vehicle.pairs:
             x = odometer - pair.entry_m
-            fast = max(speed, pair.desired_ms, 1.0)
+            if pair.state == _AHEAD and earliest(-x - lead_m) > next_visit - now:
+                break
             if pair.state == _RECORDING:
                 self._record(pair, now, x, speed)
                 if pair.state == _RECORDING:
@@ -308,25 +350,30 @@ class HumpController:
             elif pair.state == _AHEAD:
                 if not pair.approach_done:
                     next_visit = min(next_visit, self._approach(pair, now, x, speed, reach,
-                                                                fast))
+                                                                earliest))
                 if -x <= 2 * reach + _TRACE_LEAD_M:
-                    if not self._start_trace(vehicle_id, vehicle, pair, now, odometer, speed):
+                    checked = True
+                    if not self._start_trace(vehicle_id, pair, now, odometer, speed):
+                        gone.append(pair)
                         continue
                     next_visit = now + step  # recording, or re-measured after a reroute
                 else:
-                    wait = (-x - 2 * reach - _TRACE_LEAD_M) / fast
-                    next_visit = min(next_visit, now + _EARLY * wait)
+                    next_visit = min(next_visit, now + earliest(-x - 2 * reach - _TRACE_LEAD_M))
             if pair.state == _RECORDED:
                 # Kept only while the driver holds its crossing speed for it.
-                rear_clear = hump.profile.length_m + driver.length_m - x
+                rear_clear = pair.hump.profile.length_m + driver.length_m - x
                 if rear_clear <= 0 or vehicle.mode_pair is not pair:
-                    vehicle.pairs.remove(pair)
+                    gone.append(pair)
                 else:
                     next_visit = min(next_visit, now + rear_clear / max(speed, pair.target_ms,
                                                                         0.5))
+        if gone:
+            vehicle.pairs = [p for p in vehicle.pairs if p not in gone]
+        if checked:  # a reroute can move a hump further along: keep route order
+            vehicle.pairs.sort(key=lambda p: p.entry_m)
         if self.control:
             next_visit = min(next_visit, self._control(vehicle_id, vehicle, now, odometer,
-                                                       speed, reach))
+                                                       speed, reach, earliest))
         if not vehicle.pairs and vehicle.mode == _FREE:
             del self._vehicles[vehicle_id]
             return
@@ -334,7 +381,7 @@ class HumpController:
         vehicle.due_s = next_visit
         heapq.heappush(self._visits, (next_visit, vehicle_id))
 
-    def _approach(self, pair, now, x, speed, reach, fast):
+    def _approach(self, pair, now, x, speed, reach, earliest):
         """Read the approach speed where the vehicle passes ``approach_m`` ahead of the hump:
         interpolated between the visits one step before and after. Returns the next visit."""
         if not self.control:  # the baseline's approach speed is not used
@@ -351,11 +398,11 @@ class HumpController:
         if to_go <= reach:
             pair.before_approach = (x, speed)
             return now + self._step_s
-        return now + _EARLY * (to_go - reach) / fast
+        return now + earliest(to_go - reach)
 
-    def _start_trace(self, vehicle_id, vehicle, pair, now, odometer, speed):
+    def _start_trace(self, vehicle_id, pair, now, odometer, speed):
         """Check the hump is still ahead on the route (rerouting) and take the trace's first
-        sample. False if the pair was dropped."""
+        sample. False if the hump is no longer ahead: the pair is to be dropped."""
         expected = pair.entry_m - odometer
         distance = self.sumo.vehicle.getDrivingDistance(vehicle_id, pair.hump.edge_id,
                                                         pair.hump.pos_m)
@@ -364,7 +411,6 @@ class HumpController:
                 self.counts.seen_too_late += 1
             else:
                 self.counts.off_route += 1
-            self._drop(vehicle_id, vehicle, pair)
             return False
         pair.entry_m = odometer + distance
         if distance > expected + _REROUTED_M:
@@ -382,14 +428,9 @@ class HumpController:
             self.finished.append(trace)
             pair.state = _RECORDED
 
-    def _drop(self, vehicle_id, vehicle, pair):
-        vehicle.pairs.remove(pair)
-        if vehicle.mode_pair is pair:
-            self._release(vehicle_id, vehicle, pair)
-
     # -- control -------------------------------------------------------------------------
 
-    def _control(self, vehicle_id, vehicle, now, odometer, speed, reach):
+    def _control(self, vehicle_id, vehicle, now, odometer, speed, reach, earliest):
         """The driver's speed orders for the hump it is dealing with. Returns the next visit
         the control needs."""
         step = self._step_s
@@ -432,18 +473,16 @@ class HumpController:
             vehicle.mode, vehicle.mode_pair = _BRAKE, ahead
             vehicle.brake_until_s = now + duration
             return vehicle.brake_until_s
-        # Not yet: the earliest time the vehicle can reach its braking point. At most at
-        # ``fast`` it covers the distance to the braking point of that speed no sooner than
-        # this; and its speed cannot close the gap to the envelope faster than accelerating
-        # and the envelope's own fall at the driver's rate together.
-        fast = max(speed, ahead.desired_ms, 1.0)
-        braking_m = min(max(fast**2 - target**2, 0.0) / (2 * decel) + fast * step,
+        # Not yet: the earliest time the vehicle can reach its braking point. Its braking
+        # distance is at most that of its top speed, and it gets there no sooner than
+        # ``earliest``; and its speed cannot close the gap to the envelope faster than
+        # accelerating and the envelope's own fall at the driver's rate together.
+        top = max(speed, vehicle.top_speed_ms)
+        braking_m = min(max(top**2 - target**2, 0.0) / (2 * decel) + top * step,
                         self.radius_m)
-        by_distance = _EARLY * (to_go - braking_m) / fast
         envelope = math.sqrt(target**2 + 2 * decel * to_go)
         by_speed = (envelope - speed) / (driver.max_accel_ms2 + decel)
-        to_hump = _EARLY * (to_go - reach) / fast
-        return now + min(max(by_distance, by_speed), to_hump)
+        return now + min(max(earliest(to_go - braking_m), by_speed), earliest(to_go - reach))
 
     def _release(self, vehicle_id, vehicle, pair, speed=None):
         """Hand the vehicle back: re-accelerate at the driver's rate to its desired speed

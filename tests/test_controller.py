@@ -1,0 +1,34 @@
+"""The controller's visit scheduling bound (the controller itself runs in test_run.py)."""
+
+import math
+
+import pytest
+
+from humpsim.traffic.controller import earliest_arrival_s
+
+
+def test_earliest_arrival_is_the_kinematic_bound():
+    # Cruising at the top speed: distance / speed.
+    assert earliest_arrival_s(100.0, 10.0, 10.0, 2.0) == pytest.approx(10.0)
+    # From rest, never reaching the top speed: d = a t^2 / 2.
+    assert earliest_arrival_s(25.0, 0.0, 50.0, 2.0) == pytest.approx(5.0)
+    # From rest to 10 m/s in 5 s (25 m), then 75 m at 10 m/s.
+    assert earliest_arrival_s(100.0, 0.0, 10.0, 2.0) == pytest.approx(12.5)
+    # Faster than the top speed already (a faster road behind it): keeps its speed at most.
+    assert earliest_arrival_s(30.0, 15.0, 10.0, 2.0) == pytest.approx(2.0)
+    # Nothing to cover.
+    assert earliest_arrival_s(-3.0, 5.0, 10.0, 2.0) == 0.0
+
+
+def test_earliest_arrival_never_later_than_any_allowed_motion():
+    # Any motion within the limits covers the distance no sooner: here, a vehicle that
+    # accelerates at half the rate, sampled densely.
+    speed, top, accel, distance = 4.0, 14.0, 1.5, 180.0
+    bound = earliest_arrival_s(distance, speed, top, accel)
+    t, x, v, dt = 0.0, 0.0, speed, 1e-3
+    while x < distance:
+        v = min(v + accel / 2 * dt, top)
+        x += v * dt
+        t += dt
+    assert t >= bound
+    assert math.isfinite(bound)
