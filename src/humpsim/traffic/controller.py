@@ -11,7 +11,8 @@ the distance to it and a bound on the vehicle's speed. Per (vehicle, hump) pair 
   straddle it, and the approach speed is interpolated between them (hump run only);
 - the trace: from the visit before the front can reach the leading edge until the front has
   passed the trailing edge, every SUMO step: (time, x, speed) with x = odometer - odometer at
-  the leading edge (valid across edges, junctions and lane changes);
+  the leading edge (valid across edges, junctions and lane changes), read from a variable
+  subscription while it lasts;
 - with control on, the driver's speed envelope (decelerate at the driver's rate to the
   crossing speed at the leading edge, hold it until the rear has cleared the hump) as three
   speed orders: one ``vehicle.slowDown`` to the crossing speed at the braking point, one
@@ -214,6 +215,10 @@ class HumpController:
         self._held: set[str] = set()  # teleporting under a speed order, released on return
         self._envelopes = {}
         self._step_s = sumo.simulation.getDeltaT()
+        # Vehicles with a trace being recorded, subscribed to their odometer and speed: one
+        # call per step gives every sample (cheaper than a visit per vehicle and step).
+        self._recording: set[str] = set()
+        self._sampled = (sumo.constants.VAR_DISTANCE, sumo.constants.VAR_SPEED)
 
     # -- per step ------------------------------------------------------------------------
 
@@ -233,6 +238,8 @@ class HumpController:
             self._arrived(vehicle_id)
         for vehicle_id in sumo.simulation.getDepartedIDList():
             self._plan(vehicle_id, now, None)
+        if self._recording:
+            self._sample(now)
         visits = self._visits
         due = now + 1e-6
         while visits and visits[0][0] <= due:
@@ -240,6 +247,29 @@ class HumpController:
             vehicle = self._vehicles.get(vehicle_id)
             if vehicle is not None and vehicle.due_s == time_s:  # else superseded
                 self._visit(vehicle_id, vehicle, now)
+
+    def _sample(self, now):
+        """This step's sample of every trace being recorded; a vehicle whose traces are all
+        complete is unsubscribed and visited now."""
+        distance_id, speed_id = self._sampled
+        for vehicle_id, values in self.sumo.vehicle.getAllSubscriptionResults().items():
+            vehicle = self._vehicles.get(vehicle_id)
+            if vehicle_id not in self._recording or vehicle is None:
+                continue
+            odometer, speed = values[distance_id], values[speed_id]
+            recording = False
+            for pair in vehicle.pairs:
+                if pair.state == _RECORDING:
+                    self._record(pair, now, odometer - pair.entry_m, speed)
+                    recording = recording or pair.state == _RECORDING
+            if not recording:
+                self._stop_sampling(vehicle_id)
+                vehicle.due_s = now
+                heapq.heappush(self._visits, (now, vehicle_id))
+
+    def _stop_sampling(self, vehicle_id):
+        self._recording.discard(vehicle_id)
+        self.sumo.vehicle.unsubscribe(vehicle_id)
 
     def finish(self):
         """Count the pairs not yet past their hump's trailing edge at the end (excluded)."""
@@ -320,7 +350,7 @@ class HumpController:
     # -- visits --------------------------------------------------------------------------
 
     def _visit(self, vehicle_id, vehicle, now):
-        """Look at one vehicle: extend its traces, act on its speed, schedule the next visit."""
+        """Look at one vehicle: start traces, act on its speed, schedule the next visit."""
         getters = self.sumo.vehicle
         odometer = getters.getDistance(vehicle_id)
         speed = getters.getSpeed(vehicle_id)
@@ -344,10 +374,8 @@ class HumpController:
             if pair.state == _AHEAD and earliest(-x - lead_m) > next_visit - now:
                 break
             if pair.state == _RECORDING:
-                self._record(pair, now, x, speed)
-                if pair.state == _RECORDING:
-                    next_visit = now + step
-            elif pair.state == _AHEAD:
+                continue  # sampled every step by _sample
+            if pair.state == _AHEAD:
                 if not pair.approach_done:
                     next_visit = min(next_visit, self._approach(pair, now, x, speed, reach,
                                                                 earliest))
@@ -356,7 +384,8 @@ class HumpController:
                     if not self._start_trace(vehicle_id, pair, now, odometer, speed):
                         gone.append(pair)
                         continue
-                    next_visit = now + step  # recording, or re-measured after a reroute
+                    if pair.state == _AHEAD:  # further along a new route: measure again
+                        next_visit = now + step
                 else:
                     next_visit = min(next_visit, now + earliest(-x - 2 * reach - _TRACE_LEAD_M))
             if pair.state == _RECORDED:
@@ -377,9 +406,9 @@ class HumpController:
         if not vehicle.pairs and vehicle.mode == _FREE:
             del self._vehicles[vehicle_id]
             return
-        next_visit = max(next_visit, now + step)
-        vehicle.due_s = next_visit
-        heapq.heappush(self._visits, (next_visit, vehicle_id))
+        vehicle.due_s = max(next_visit, now + step)
+        if vehicle.due_s < math.inf:  # else woken by _sample or _control's own events
+            heapq.heappush(self._visits, (vehicle.due_s, vehicle_id))
 
     def _approach(self, pair, now, x, speed, reach, earliest):
         """Read the approach speed where the vehicle passes ``approach_m`` ahead of the hump:
@@ -417,6 +446,9 @@ class HumpController:
             return True  # still ahead, further along a new route: wait for it
         pair.state = _RECORDING
         self._record(pair, now, -distance, speed)
+        if vehicle_id not in self._recording:
+            self._recording.add(vehicle_id)
+            self.sumo.vehicle.subscribe(vehicle_id, self._sampled)
         return True
 
     def _record(self, pair, now, x, speed):
@@ -506,6 +538,8 @@ class HumpController:
         if vehicle is None:
             return
         self.counts.teleported += sum(p.state == _RECORDING for p in vehicle.pairs)
+        if vehicle_id in self._recording:
+            self._stop_sampling(vehicle_id)
         self._teleporting[vehicle_id] = [p for p in vehicle.pairs if p.state == _AHEAD]
         if vehicle.mode != _FREE:
             self._held.add(vehicle_id)  # SUMO keeps its speed order through the jump
@@ -517,3 +551,4 @@ class HumpController:
         # Arriving while teleported (jumped past the end of its route): its humps are lost.
         self.counts.teleported += len(self._teleporting.pop(vehicle_id, ()))
         self._held.discard(vehicle_id)
+        self._recording.discard(vehicle_id)  # SUMO has dropped its subscription
