@@ -37,8 +37,8 @@ Every humpsim run is a fresh worker process (this script with ``--worker``), as 
 ``humpsim run`` is: libsumo allows one simulation per process, and the ride solver's caches
 start cold as in a real run. Workers import everything first and time only the run itself.
 Variants are interleaved (each repeat runs every variant once, the order rotating between
-repeats); the table shows medians. The ratio is humpsim's hump run over plain sumo with the
-same outputs (target <= 1.3).
+repeats); the table shows medians, and each repeat's own ratio (sorted) beside them. The
+ratio is humpsim's hump run over plain sumo with the same outputs (target <= 1.3).
 
 ``--profile SCENARIO`` runs one hump run with per-call timers on the SUMO step, the
 controller's step and the libsumo calls it makes, then one under cProfile (the top functions
@@ -385,8 +385,8 @@ def table(results, names, cpu=True):
     lines = [f"| scenario | vehicles | humps | crossings | plain sumo {kind} (no outputs) "
              f"| plain sumo {kind} (tripinfo+FCD) | humpsim hump run {kind} "
              f"| sim+controller {kind} | ride evaluation {kind} | ratio | ratio sim+controller "
-             f"| ratio vs no outputs |",
-             "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
+             f"| ratio vs no outputs | ratio per repeat |",
+             "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
     for name in names:
         if (name, "libsumo") not in results:
             continue
@@ -400,12 +400,17 @@ def table(results, names, cpu=True):
             total, sim = _median(runs, f"total_{unit}"), _median(runs, f"sim_{unit}")
             label = name if backend == "libsumo" else f"{name} (traci)"
             vehicles = results[name, "libsumo"][0]["inserted"]  # same traffic with traci
+            # Each repeat's hump run over its own plain run: machine speed drifts between
+            # repeats, and a repeat's two runs are close in time.
+            paired = sorted(run[f"total_{unit}"] / base[f"total_{unit}"]
+                            for run, base in zip(runs, results[name, "plain+outputs"]))
+            per_repeat = " / ".join(f"{r:.2f}" for r in paired)
             lines.append(
                 f"| {label} | {vehicles} | {first['declared_humps']} "
                 f"({first['humps']} directional) | {first['crossings']} | {plain:.2f} "
                 f"| {plain_out:.2f} | {total:.2f} | {sim:.2f} "
                 f"| {_median(runs, f'eval_{unit}'):.2f} | {total / plain_out:.2f} "
-                f"| {sim / plain_out:.2f} | {total / plain:.2f} |")
+                f"| {sim / plain_out:.2f} | {total / plain:.2f} | {per_repeat} |")
     return "\n".join(lines)
 
 

@@ -5,7 +5,9 @@ the humps on its route and the odometer readings at their leading edges
 (``vehicle.getDrivingDistance``, through junctions) are noted once. From then on the vehicle
 is only looked at ("visited") when something can happen: each visit reads its odometer and
 speed, acts, and schedules the next visit at the earliest time the next event can come, from
-the distance to it and a bound on the vehicle's speed. Per (vehicle, hump) pair the events are:
+the distance to it (:func:`earliest_arrival_s`: no faster than the route's top speed limit
+times the vehicle's speed factor, no harder acceleration than its own). Per (vehicle, hump)
+pair the events are:
 
 - the approach point (``approach_m`` ahead of the leading edge): two visits one step apart
   straddle it, and the approach speed is interpolated between them (hump run only);
