@@ -185,7 +185,7 @@ class HumpController:
     control : bool
         False for the no-hump baseline: traces are recorded, nobody is slowed.
     net : sumolib.net.Net
-        The network, for the lane speeds at the humps.
+        The network, for the speed limits at the humps and along the routes.
     approach_m : float
         Where the approach speed is read, ahead of the leading edge [m] (hump run only).
     radius_m : float
@@ -518,14 +518,10 @@ class HumpController:
         by_speed = (envelope - speed) / (driver.max_accel_ms2 + decel)
         return now + min(max(earliest(to_go - braking_m), by_speed), earliest(to_go - reach))
 
-    def _release(self, vehicle_id, vehicle, pair, speed=None):
+    def _release(self, vehicle_id, vehicle, pair, speed):
         """Hand the vehicle back: re-accelerate at the driver's rate to its desired speed
         (SUMO takes it back after that), or at once if it is nearly there."""
         vehicle.mode, vehicle.mode_pair = _FREE, None
-        if vehicle_id in self._teleporting:
-            return
-        if speed is None:
-            speed = self.sumo.vehicle.getSpeed(vehicle_id)
         accel = vehicle.driver.accel_ms2
         if pair.desired_ms > speed + accel * self._step_s:
             self.sumo.vehicle.slowDown(vehicle_id, pair.desired_ms,
