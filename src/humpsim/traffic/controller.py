@@ -255,9 +255,7 @@ class HumpController:
         complete is unsubscribed and visited now."""
         distance_id, speed_id = self._sampled
         for vehicle_id, values in self.sumo.vehicle.getAllSubscriptionResults().items():
-            vehicle = self._vehicles.get(vehicle_id)
-            if vehicle_id not in self._recording or vehicle is None:
-                continue
+            vehicle = self._vehicles[vehicle_id]  # subscribed only while it records
             odometer, speed = values[distance_id], values[speed_id]
             recording = False
             for pair in vehicle.pairs:
