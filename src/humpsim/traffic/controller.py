@@ -196,7 +196,6 @@ class HumpController:
     def __init__(self, sumo, humps, ride_class_of, vehicle_of, model, seed, control, net,
                  approach_m=50.0, radius_m=200.0):
         self.sumo = sumo
-        self.humps = {h.id: h for h in humps}
         self.ride_class_of = ride_class_of
         self.vehicle_of = vehicle_of
         self.model = model
