@@ -146,9 +146,9 @@ def test_baseline_ends_as_plain_sumo_ends(own_scenario, tmp_path, capfd):
     shutil.copytree(own_scenario, plain)
     _writable(plain)
     sumo_binary = sumolib.checkBinary("sumo")
-    # humpsim's step and seed when the scenario gives none (docs/scenario-format.md)
-    command = [sumo_binary, "-c", str(plain / "run.sumocfg"), "--step-length", "0.1"]
-    subprocess.run(command + ["--seed", "42"], check=True, capture_output=True)
+    # SUMO's own step (the sumocfg names none) and humpsim's seed (docs/scenario-format.md)
+    command = [sumo_binary, "-c", str(plain / "run.sumocfg"), "--seed", "42"]
+    subprocess.run(command, check=True, capture_output=True)
 
     def arrivals(path):
         return {t.get("id"): t.get("arrival") for t in ET.parse(path).getroot().iter("tripinfo")}

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 import math
+import xml.etree.ElementTree as ET
 
 import numpy as np
 import pytest
@@ -203,6 +204,32 @@ file = "none.add.xml"
         scenario_files.load_scenario(tmp_path / "own.toml")
 
 
+def test_sumocfg_without_a_step_runs_at_sumos_default(tmp_path):
+    """A sumocfg that names no step runs at SUMO's default 1 s, as ``sumo -c`` runs it (the
+    user's scenario was made for it); only a scenario without a sumocfg gets 0.1 s."""
+    generated = write_scenario(tmp_path, name="gen", duration_s=300)
+    assert scenario_files.load_scenario(generated).step_length_s == pytest.approx(0.1)
+    demand = scenario_files.write_demand(
+        scenario_files.load_scenario(generated), tmp_path / "own.rou.xml"
+    )
+    (tmp_path / "own.sumocfg").write_text(f"""<configuration>
+    <input>
+        <net-file value="{CORRIDOR}"/>
+        <route-files value="{demand.name}"/>
+    </input>
+</configuration>
+""")
+    (tmp_path / "own.toml").write_text(
+        '[sumo]\nsumocfg = "own.sumocfg"\n[humps]\nfile = "gen.humps.add.xml"\n'
+    )
+    loaded = scenario_files.load_scenario(tmp_path / "own.toml")
+    assert loaded.step_length_s == 1.0
+    result = run_scenario(tmp_path / "own.toml", tmp_path / "out", progress=False, plots=False)
+    assert "--step-length 1 " in result.metadata["sumo_command"]
+    assert result.metadata["resolved"]["step_length_s"] == 1.0
+    assert len(result.crossings) > 10
+
+
 # --- the same drivers at 1 s and at 0.1 s ----------------------------------------------------
 
 
@@ -301,6 +328,63 @@ def test_hump_shorter_than_one_steps_travel_is_crossed_and_evaluated(tmp_path):
         profile, get_vehicle("passenger"), free.target_speed_kmh.to_numpy() / 3.6
     ).metrics
     assert np.allclose(free.rated_peak_accel_g, expected["rated_peak_accel_g"], rtol=1e-6)
+
+
+def test_vehicles_starting_from_rest_close_to_a_hump_are_captured_at_1_s(tmp_path):
+    """Cars departing from rest 40 m short of the first hump, at a 1 s step: first seen slow,
+    they reach 13 m/s before it, so the step they pass its leading edge covers far more than
+    the step they were first seen at; each is still visited before the hump, in both runs,
+    and every hump on the route is crossed once by every car that has left it."""
+    routes = tmp_path / "from_rest.rou.xml"
+    cars = "".join(
+        f'<vehicle id="rest{i}" depart="{10 * i}" departPos="80" departSpeed="0">'
+        '<route edges="E0 E1 E2 E3"/></vehicle>'
+        for i in range(12)
+    )
+    routes.write_text(f"<routes>{cars}</routes>")
+    path = write_scenario(tmp_path, duration_s=300, vehicles_per_hour=60, routes=routes.name)
+    with_top_level(path, "step_length_s = 1.0")
+    result = run_scenario(path, tmp_path / "out", progress=False, plots=False)
+    from_rest = result.crossings[result.crossings.vehicle_id.str.startswith("rest")]
+    tripinfo = ET.parse(tmp_path / "out" / "sumo" / "humps.tripinfo.xml").getroot()
+    arrived = {t.get("id") for t in tripinfo.iter("tripinfo") if t.get("id").startswith("rest")}
+    scenario = scenario_files.load_scenario(path)
+    humps = scenario_files.read_scenario_humps(scenario, hump_files.load_net(scenario.net))
+    assert len(arrived) >= 8
+    per_vehicle = from_rest.groupby("vehicle_id").hump_id.nunique()
+    assert all(per_vehicle[v] == len(humps) for v in arrived)
+    assert not from_rest.duplicated(["vehicle_id", "hump_id"]).any()
+    first_hump = min((h for h in humps if h.edge_id == "E0"), key=lambda h: h.pos_m)
+    assert first_hump.pos_m == 120  # 40 m ahead of the departure
+    first = from_rest[from_rest.hump_id == first_hump.id]
+    assert first.approach_speed_kmh.isna().all()  # departed closer than 50 m
+    for run in ("baseline", "humps"):
+        assert result.metadata["excluded"][run]["seen_too_late"] == 0
+
+
+def test_vehicles_faster_than_the_network_allows_are_counted_not_a_crash(tmp_path):
+    """A variable speed sign raises E0's limit to 40 m/s, beyond the network's 13.9 m/s that
+    bound every vehicle's motion between visits: cars from rest can pass the first hump before
+    the visit due for it. Those crossings are left out and counted (seen too late), the run
+    goes on, and every crossing it keeps begins before its hump."""
+    (tmp_path / "vss.add.xml").write_text(
+        '<additional><variableSpeedSign id="vss" lanes="E0_0">'
+        '<step time="0" speed="40"/></variableSpeedSign></additional>'
+    )
+    routes = tmp_path / "from_rest.rou.xml"
+    cars = "".join(
+        f'<vehicle id="rest{i}" depart="{10 * i}" departPos="0" departSpeed="0">'
+        '<route edges="E0 E1 E2 E3"/></vehicle>'
+        for i in range(12)
+    )
+    routes.write_text(f"<routes>{cars}</routes>")
+    path = write_scenario(tmp_path, duration_s=300, vehicles_per_hour=1, routes=routes.name)
+    text = path.read_text().replace("[sumo]\n", '[sumo]\nadditional_files = ["vss.add.xml"]\n')
+    path.write_text(text)
+    with_top_level(path, "step_length_s = 1.0")
+    result = run_scenario(path, tmp_path / "out", progress=False, plots=False)
+    assert result.metadata["excluded"]["baseline"]["seen_too_late"] > 0
+    assert len(result.crossings) > 12
 
 
 @pytest.mark.parametrize(

@@ -430,7 +430,8 @@ class ScenarioFile(_Table):
     step_length_s: float | None = _field(
         None,
         "SUMO step (any: the ride model reconstructs the motion between steps as SUMO "
-        "integrates it); default: the sumocfg's <step-length>, else 0.1",
+        "integrates it); default: the sumocfg's <step-length>, else SUMO's 1 with a sumocfg "
+        "(as sumo -c runs it) and 0.1 without",
         "s",
         gt=0,
     )

@@ -613,18 +613,25 @@ class HumpController:
         speed = getters.getSpeed(vehicle_id)
         driver = vehicle.driver
         step = self._step_s
-        # How far the vehicle can get in the next step, and a bound on its speed until later.
-        reach = (speed + driver.max_accel_ms2 * step) * step
+        accel, top = driver.max_accel_ms2, max(vehicle.top_speed_ms, speed)
+        # How far the vehicle can get in the next step, and in any one step before the next
+        # visit (``stride``: it may be faster by then). A visit is due at the first step an
+        # event can come; the step before it the vehicle was short of the event's point, so it
+        # is at most a stride past it. Scheduled a stride early, it is never past it.
+        reach = (speed + accel * step) * step
+        stride = (top + accel * step) * step
         trigger = 2 * reach + _TRACE_LEAD_M  # a trace starts within this of the leading edge
-        accel, top = driver.max_accel_ms2, vehicle.top_speed_ms
+        # SUMO's Euler update moves each step at the step's new speed, ahead of the continuous
+        # motion by up to this [m] (up to a step's speed gain, step / 2 each).
+        euler_lead_m = (top - speed) * step / 2
 
         def earliest(distance_m):  # the time [s] from now the vehicle can be there at the soonest
-            return earliest_arrival_s(distance_m, speed, top, accel)
+            return earliest_arrival_s(distance_m - euler_lead_m, speed, top, accel)
 
         # No event of a pair comes before its approach point or its trace's start, whichever
         # is further upstream: pairs beyond the next visit's horizon are left alone (they are
         # in route order, so all the rest are too).
-        lead_m = max(self.approach_m, _TRACE_LEAD_M) + 2 * reach
+        lead_m = max(self.approach_m, _TRACE_LEAD_M) + reach + stride
         next_visit = math.inf
         gone, measured = [], False
         for pair in vehicle.pairs:
@@ -649,10 +656,12 @@ class HumpController:
                     break
                 if not pair.approach_done:
                     next_visit = min(
-                        next_visit, self._approach(pair, now, -to_go, speed, reach, earliest)
+                        next_visit,
+                        self._approach(pair, now, -to_go, speed, reach, stride, earliest),
                     )
                 if to_go > trigger:
-                    next_visit = min(next_visit, now + earliest(to_go - trigger - margin))
+                    start_m = max(trigger, stride + _TRACE_LEAD_M)
+                    next_visit = min(next_visit, now + earliest(to_go - start_m - margin))
                 elif not self._start_trace(vehicle_id, pair, now, to_go, speed):
                     gone.append(pair)
                     continue
@@ -671,7 +680,7 @@ class HumpController:
         if self.control:
             next_visit = min(
                 next_visit,
-                self._control(vehicle_id, vehicle, now, odometer, speed, reach, earliest),
+                self._control(vehicle_id, vehicle, now, odometer, speed, reach, stride, earliest),
             )
         if not vehicle.pairs and vehicle.mode == _FREE:
             del self._vehicles[vehicle_id]
@@ -702,9 +711,10 @@ class HumpController:
         pair.anchored = distance <= hump.pos_m  # on the hump's edge: lane positions, exact
         return distance
 
-    def _approach(self, pair, now, x, speed, reach, earliest):
+    def _approach(self, pair, now, x, speed, reach, stride, earliest):
         """Read the approach speed where the vehicle passes ``approach_m`` ahead of the hump:
-        interpolated between the visits one step before and after. Returns the next visit."""
+        interpolated between the visits one step before and after (``reach``, ``stride``:
+        :meth:`_visit`). Returns the next visit."""
         if not self.control:  # the baseline's approach speed is not used
             pair.approach_done = True
             return math.inf
@@ -720,14 +730,19 @@ class HumpController:
         if to_go <= reach:
             pair.before_approach = (x, speed)
             return now + self._step_s
-        return now + earliest(to_go - reach)
+        return now + earliest(to_go - stride)
 
     def _start_trace(self, vehicle_id, pair, now, to_go, speed):
         """Take the trace's first sample, ``to_go`` [m] (just measured) short of the leading
         edge, and subscribe to the samples. False if the vehicle is on its hump's edge in a
-        lane beside the hump: the pair is to be dropped (counted)."""
+        lane beside the hump, or past its leading edge already (faster than the network's
+        speed limits allow: a variable speed sign raised them): the pair is to be dropped
+        (counted)."""
         if pair.anchored and pair.lane_check and self._beside(vehicle_id, pair):
             self.counts.off_carriageway += 1
+            return False
+        if pair.anchored and to_go < 0:
+            self.counts.seen_too_late += 1
             return False
         pair.state = _RECORDING
         self._record(pair, now, -to_go, speed)
@@ -766,9 +781,9 @@ class HumpController:
 
     # -- control -------------------------------------------------------------------------
 
-    def _control(self, vehicle_id, vehicle, now, odometer, speed, reach, earliest):
-        """The driver's speed orders for the hump it is dealing with. Returns the next visit
-        the control needs."""
+    def _control(self, vehicle_id, vehicle, now, odometer, speed, reach, stride, earliest):
+        """The driver's speed orders for the hump it is dealing with (``reach``, ``stride``:
+        :meth:`_visit`). Returns the next visit the control needs."""
         step = self._step_s
         pair = vehicle.mode_pair
         if vehicle.mode == _BRAKE and pair not in vehicle.pairs:
@@ -821,7 +836,7 @@ class HumpController:
             to_go, speed, target, vehicle.top_speed_ms, driver.max_accel_ms2, decel, step
         )
         braking = max(at_braking_point, earliest(to_go - self.radius_m))
-        return now + min(braking, earliest(to_go - reach))
+        return now + min(braking, earliest(to_go - stride))
 
     def _release(self, vehicle_id, vehicle, pair, speed):
         """Hand the vehicle back: re-accelerate at the driver's rate to its desired speed

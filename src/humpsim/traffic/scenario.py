@@ -169,8 +169,11 @@ def scenario_from_dict(raw: dict, path: str | Path) -> Scenario:
         name=declared.name or path.stem,
         seed=declared.seed,
         duration_s=duration_s,
+        # A sumocfg that names no step runs at SUMO's own default, as `sumo -c` runs it.
         step_length_s=_first_given(
-            declared.step_length_s, inputs.step_length_s, DEFAULT_STEP_LENGTH_S
+            declared.step_length_s,
+            inputs.step_length_s,
+            DEFAULT_STEP_LENGTH_S if sumo.sumocfg is None else SUMO_DEFAULT_STEP_LENGTH_S,
         ),
         begin_s=begin_s,
         net=net,
@@ -230,7 +233,10 @@ long [s] after that last departure: a safety cap, one simulated day, that no tri
 scenario reaches, and that bounds one whose vehicles never arrive (teleporting disabled)."""
 
 DEFAULT_STEP_LENGTH_S = 0.1
-"""SUMO step [s] of a scenario that gives none (nor its sumocfg)."""
+"""SUMO step [s] of a scenario without a sumocfg that gives none."""
+
+SUMO_DEFAULT_STEP_LENGTH_S = 1.0
+"""SUMO's own default step [s] (``--step-length``): that of a sumocfg that names none."""
 
 
 def _first_given(*values):
