@@ -134,6 +134,9 @@ def test_its_own_outputs_are_in_the_result_for_both_runs(bologna):
         # about 1,440 departures in 600 s (8,664 cars in an hour), most trips a few minutes
         assert sum(1 for _ in trips.iter("tripinfo")) > 500
         assert meta["window"]["ended_s"][run_name] == WINDOW_S
+        # no corridor: no FCD output (SUMO's FCD device would look at every vehicle)
+        assert not (result / "sumo" / f"{run_name}.fcd.csv").exists()
+    assert "--fcd-output" not in meta["sumo_command"]
 
 
 def test_crossings_are_captured_and_buses_are_buses(bologna):

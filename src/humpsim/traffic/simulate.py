@@ -158,11 +158,6 @@ def _own_command(scenario, routes, out_dir, prefix, write, noise_edges=()):
     if write:
         write_meandata_file(out_dir, prefix, noise_edges, scenario.emissions_output)
     args += ["-a", ",".join([*(str(p) for p in scenario.additional_files), str(meandata)])]
-    edge_selection = out_dir / f"{prefix}corridor-edges.txt"
-    if write:
-        # A netedit selection file (one "edge:<id>" a line, not XML); the ids are the
-        # network's own (run_scenario checks corridor.edges against it), so hold no newline.
-        edge_selection.write_text("".join(f"edge:{e}\n" for e in scenario.corridor_edges))
     # 15 significant digits: ":g" keeps 6 and would end a 1 000 000.5 s run early.
     args += ["--begin", f"{scenario.begin_s:.15g}"]
     if scenario.end_s is not None:  # else none: until the demand is done (run_window)
@@ -181,6 +176,23 @@ def _own_command(scenario, routes, out_dir, prefix, write, noise_edges=()):
         # Named without the prefix: SUMO adds it.
         "--tripinfo-output",
         str(out_dir / "tripinfo.xml"),
+        *_corridor_fcd_options(scenario, out_dir, prefix, write),
+        *routing_options(scenario.routing, out_dir),
+    ]
+
+
+def _corridor_fcd_options(scenario, out_dir, prefix, write):
+    """The FCD output on the corridor's edges, every 1 s (:func:`.run.corridor_tables`);
+    none without a corridor: SUMO's FCD device looks at every vehicle each period, whatever
+    its edge filter keeps (about 15 % of a 1 s step on the Bologna scenario)."""
+    if not scenario.corridor_edges:
+        return []
+    edge_selection = out_dir / f"{prefix}corridor-edges.txt"
+    if write:
+        # A netedit selection file (one "edge:<id>" a line, not XML); the ids are the
+        # network's own (run_scenario checks corridor.edges against it), so hold no newline.
+        edge_selection.write_text("".join(f"edge:{e}\n" for e in scenario.corridor_edges))
+    return [
         "--fcd-output",
         str(out_dir / "fcd.csv"),
         "--device.fcd.period",
@@ -189,7 +201,6 @@ def _own_command(scenario, routes, out_dir, prefix, write, noise_edges=()):
         str(edge_selection),
         "--fcd-output.attributes",
         "id,lane,pos,speed",
-        *routing_options(scenario.routing, out_dir),
     ]
 
 
