@@ -34,6 +34,46 @@ def test_earliest_arrival_never_later_than_any_allowed_motion():
     assert math.isfinite(bound)
 
 
+def _first_step_at_s(distance, speed, top, accel, step):
+    """The time of the first step at which the fastest motion SUMO allows (its Euler update:
+    full acceleration up to the top speed, each step moved at its new speed) has covered
+    ``distance``, by stepping it."""
+    t, x, v = 0.0, 0.0, speed
+    while x < distance:
+        v = min(v + accel * step, top)
+        x += v * step
+        t += step
+    return t
+
+
+@pytest.mark.parametrize(
+    "distance, speed, top, step",
+    [
+        (40.0, 0.0, 16.9, 1.0),  # from rest, 40 m short of a hump, at 1 s: 4 steps
+        (40.0, 0.0, 16.9, 0.1),
+        (300.0, 2.0, 14.0, 1.0),  # reaches the top speed first, then cruises
+        (100.0, 13.0, 13.0, 1.0),  # cruising at the top speed
+    ],
+)
+def test_earliest_arrival_in_euler_steps_is_the_stepped_motions(distance, speed, top, step):
+    """With the step, the bound is that of SUMO's Euler steps: never after the first step
+    that covers the distance, and within one step of it (the steps' times are the only
+    times the bound must hold at)."""
+    accel = 2.6
+    first = _first_step_at_s(distance, speed, top, accel, step)
+    bound = earliest_arrival_s(distance, speed, top, accel, step)
+    assert first - step - 1e-9 <= bound <= first + 1e-9
+
+
+def test_continuous_bound_is_late_for_euler_steps():
+    """From rest at 0.1 s, 40 m are covered at the 55th step (5.5 s: 0.26 m/s more each
+    step: 0.013 n (n + 1) >= 40 m); the continuous motion takes sqrt(2 40 / 2.6) = 5.547 s,
+    later than that step, so a visit scheduled by it could come after the vehicle passed."""
+    assert _first_step_at_s(40.0, 0.0, 16.9, 2.6, 0.1) == pytest.approx(5.5)
+    assert earliest_arrival_s(40.0, 0.0, 16.9, 2.6) == pytest.approx(math.sqrt(80 / 2.6))
+    assert earliest_arrival_s(40.0, 0.0, 16.9, 2.6, 0.1) <= 5.5
+
+
 def _first_braking_step_s(distance, speed, target, top, accel, decel, step):
     """The time of the first step at which the fastest motion SUMO allows (its Euler update:
     full acceleration up to the top speed, each step moved at its new speed) meets the braking

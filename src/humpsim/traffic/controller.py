@@ -98,18 +98,31 @@ def braking_steps(
 
 
 def earliest_arrival_s(
-    distance_m: float, speed_ms: float, top_speed_ms: float, accel_ms2: float
+    distance_m: float,
+    speed_ms: float,
+    top_speed_ms: float,
+    accel_ms2: float,
+    step_s: float = 0.0,
 ) -> float:
     """The shortest time [s] in which a vehicle at ``speed_ms`` [m/s] can cover
     ``distance_m`` [m] (0 if not positive), accelerating at no more than ``accel_ms2``
-    [m/s^2] up to no more than ``top_speed_ms`` [m/s]."""
+    [m/s^2] up to no more than ``top_speed_ms`` [m/s], moving in SUMO's Euler steps of
+    ``step_s`` [s] (0: continuously).
+
+    An Euler step moves at the step's new speed: after n steps at full acceleration the
+    vehicle has covered v0 t + a t^2 / 2 + a t step / 2 (t = n step), the continuous motion
+    from a speed higher by a step / 2; once at the top speed, it keeps the lead it has. The
+    bound holds at the steps' times (SUMO documentation, Simulation/Basic Definition,
+    "Defining the Integration Method"); SUMO's ballistic update covers less.
+    """
     if distance_m <= 0:
         return 0.0
     top = max(speed_ms, top_speed_ms)
     accelerating_s = (top - speed_ms) / accel_ms2
-    accelerating_m = (speed_ms + top) / 2 * accelerating_s
+    start_ms = speed_ms + accel_ms2 * step_s / 2  # the Euler steps' lead, as a speed
+    accelerating_m = (start_ms + accel_ms2 * accelerating_s / 2) * accelerating_s
     if distance_m <= accelerating_m:
-        return (math.sqrt(speed_ms**2 + 2 * accel_ms2 * distance_m) - speed_ms) / accel_ms2
+        return (math.sqrt(start_ms**2 + 2 * accel_ms2 * distance_m) - start_ms) / accel_ms2
     return accelerating_s + (distance_m - accelerating_m) / max(top, 1e-9)
 
 
@@ -614,24 +627,23 @@ class HumpController:
         driver = vehicle.driver
         step = self._step_s
         accel, top = driver.max_accel_ms2, max(vehicle.top_speed_ms, speed)
-        # How far the vehicle can get in the next step, and in any one step before the next
-        # visit (``stride``: it may be faster by then). A visit is due at the first step an
-        # event can come; the step before it the vehicle was short of the event's point, so it
-        # is at most a stride past it. Scheduled a stride early, it is never past it.
-        reach = (speed + accel * step) * step
-        stride = (top + accel * step) * step
+        reach = (speed + accel * step) * step  # the most the next step can cover [m]
         trigger = 2 * reach + _TRACE_LEAD_M  # a trace starts within this of the leading edge
-        # SUMO's Euler update moves each step at the step's new speed, ahead of the continuous
-        # motion by up to this [m] (up to a step's speed gain, step / 2 each).
-        euler_lead_m = (top - speed) * step / 2
 
         def earliest(distance_m):  # the time [s] from now the vehicle can be there at the soonest
-            return earliest_arrival_s(distance_m - euler_lead_m, speed, top, accel)
+            return earliest_arrival_s(distance_m, speed, top, accel, step)
+
+        def within(distance_m, zone_m):
+            """When [s from now] to visit for a point ``distance_m`` ahead that the vehicle must
+            be seen less than ``zone_m`` short of: the first step it can be in the zone, or the
+            step before the first it can reach the point, whichever is sooner (one that
+            speeds up may cross a short zone in one step)."""
+            return min(earliest(distance_m - zone_m), earliest(distance_m) - step)
 
         # No event of a pair comes before its approach point or its trace's start, whichever
         # is further upstream: pairs beyond the next visit's horizon are left alone (they are
         # in route order, so all the rest are too).
-        lead_m = max(self.approach_m, _TRACE_LEAD_M) + reach + stride
+        lead_m = max(self.approach_m, trigger)
         next_visit = math.inf
         gone, measured = [], False
         for pair in vehicle.pairs:
@@ -652,16 +664,15 @@ class HumpController:
                         gone.append(pair)
                         continue
                     margin = 0.0 if pair.anchored else pair.drift_m
-                if earliest(to_go - lead_m - margin) > next_visit - now:
+                if earliest(to_go - lead_m - margin) - step > next_visit - now:
                     break
                 if not pair.approach_done:
                     next_visit = min(
                         next_visit,
-                        self._approach(pair, now, -to_go, speed, reach, stride, earliest),
+                        self._approach(pair, now, -to_go, speed, reach, within),
                     )
                 if to_go > trigger:
-                    start_m = max(trigger, stride + _TRACE_LEAD_M)
-                    next_visit = min(next_visit, now + earliest(to_go - start_m - margin))
+                    next_visit = min(next_visit, now + within(to_go - margin, trigger))
                 elif not self._start_trace(vehicle_id, pair, now, to_go, speed):
                     gone.append(pair)
                     continue
@@ -680,7 +691,7 @@ class HumpController:
         if self.control:
             next_visit = min(
                 next_visit,
-                self._control(vehicle_id, vehicle, now, odometer, speed, reach, stride, earliest),
+                self._control(vehicle_id, vehicle, now, odometer, speed, reach, earliest, within),
             )
         if not vehicle.pairs and vehicle.mode == _FREE:
             del self._vehicles[vehicle_id]
@@ -711,9 +722,9 @@ class HumpController:
         pair.anchored = distance <= hump.pos_m  # on the hump's edge: lane positions, exact
         return distance
 
-    def _approach(self, pair, now, x, speed, reach, stride, earliest):
+    def _approach(self, pair, now, x, speed, reach, within):
         """Read the approach speed where the vehicle passes ``approach_m`` ahead of the hump:
-        interpolated between the visits one step before and after (``reach``, ``stride``:
+        interpolated between the visits one step before and after (``reach``, ``within``:
         :meth:`_visit`). Returns the next visit."""
         if not self.control:  # the baseline's approach speed is not used
             pair.approach_done = True
@@ -730,7 +741,7 @@ class HumpController:
         if to_go <= reach:
             pair.before_approach = (x, speed)
             return now + self._step_s
-        return now + earliest(to_go - stride)
+        return now + within(to_go, reach)
 
     def _start_trace(self, vehicle_id, pair, now, to_go, speed):
         """Take the trace's first sample, ``to_go`` [m] (just measured) short of the leading
@@ -781,9 +792,9 @@ class HumpController:
 
     # -- control -------------------------------------------------------------------------
 
-    def _control(self, vehicle_id, vehicle, now, odometer, speed, reach, stride, earliest):
-        """The driver's speed orders for the hump it is dealing with (``reach``, ``stride``:
-        :meth:`_visit`). Returns the next visit the control needs."""
+    def _control(self, vehicle_id, vehicle, now, odometer, speed, reach, earliest, within):
+        """The driver's speed orders for the hump it is dealing with (``reach``, ``earliest``,
+        ``within``: :meth:`_visit`). Returns the next visit the control needs."""
         step = self._step_s
         pair = vehicle.mode_pair
         if vehicle.mode == _BRAKE and pair not in vehicle.pairs:
@@ -836,7 +847,7 @@ class HumpController:
             to_go, speed, target, vehicle.top_speed_ms, driver.max_accel_ms2, decel, step
         )
         braking = max(at_braking_point, earliest(to_go - self.radius_m))
-        return now + min(braking, earliest(to_go - stride))
+        return now + min(braking, within(to_go, reach))
 
     def _release(self, vehicle_id, vehicle, pair, speed):
         """Hand the vehicle back: re-accelerate at the driver's rate to its desired speed
