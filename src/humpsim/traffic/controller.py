@@ -571,18 +571,25 @@ class HumpController:
         sumo = self.sumo
         ride_class = self.ride_class_of(vtype, vclass)
         emergency = vclass == "emergency"
-        rng = np.random.default_rng([self.seed, zlib.crc32(vehicle_id.encode())])
-        drawn = driver_model.draw_drivers(
-            self.model, rng, 1, ride_class=ride_class, emergency=emergency
-        )
-        accel = float(drawn.accel_ms2[0])
+        # SUMO accelerates a vehicle at most at its vType's rate, the driver's speed orders at
+        # the driver's: the baseline's drivers give none, and need no draw.
+        max_accel = sumo.vehicle.getAccel(vehicle_id)
+        tolerance = decel = accel = math.nan
+        if self.control:
+            rng = np.random.default_rng([self.seed, zlib.crc32(vehicle_id.encode())])
+            drawn = driver_model.draw_drivers(
+                self.model, rng, 1, ride_class=ride_class, emergency=emergency
+            )
+            tolerance, decel = float(drawn.tolerance_g[0]), float(drawn.decel_ms2[0])
+            accel = float(drawn.accel_ms2[0])
+            max_accel = max(accel, max_accel)
         return _Driver(
-            float(drawn.tolerance_g[0]),
-            float(drawn.decel_ms2[0]),
+            tolerance,
+            decel,
             accel,
             sumo.vehicle.getSpeedFactor(vehicle_id),
             sumo.vehicle.getMaxSpeed(vehicle_id),
-            max(accel, sumo.vehicle.getAccel(vehicle_id)),
+            max_accel,
             sumo.vehicle.getLength(vehicle_id),
             vtype,
             vclass,
