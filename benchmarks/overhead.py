@@ -33,7 +33,8 @@ humpsim (libsumo)
     of its traces. The baseline run, the set-up shared with it (reading network and
     humps, writing the demand) and the process start-up (imports, loading the ride solver's
     compiled code: :func:`_load_compiled_code`) are excluded. The controller's own CPU time
-    (``HumpController.step``, timed per step) is reported beside it.
+    (``SimulationRecord.controller_cpu_s``, its step timed by run_simulation) is reported beside
+    it.
 humpsim (traci)
     The same with ``use_traci=True``, corridor only, with ``--traci``.
 humpsim run, whole
@@ -374,7 +375,6 @@ def run_worker(args):
         return
     use_traci = args.worker == "traci"
     timers = _install_timers() if args.breakdown else None
-    controller_s = None if timers else _time_controller()
     counts = None if use_traci else _count_vehicles(per_step=args.count_steps)
 
     profiler = cProfile.Profile() if args.cprofile else None
@@ -419,8 +419,8 @@ def run_worker(args):
     }
     if counts is not None:
         result.update(counts)
-    if controller_s is not None:
-        result["controller_cpu_s"] = controller_s[0]
+    if timers is None:  # the per-call timers would count themselves into it
+        result["controller_cpu_s"] = record.controller_cpu_s
     # Each hump's mean crossing speed: the speed limit of its piece in the split-edge model.
     if len(crossings):
         speeds = crossings.groupby("hump_id").crossing_speed_mean_kmh.mean() / 3.6
@@ -451,23 +451,6 @@ def _cpu_s():
     """CPU seconds of this process and its reaped children (traci's sumo)."""
     own = os.times()
     return own.user + own.system + own.children_user + own.children_system
-
-
-def _time_controller():
-    """Wrap ``HumpController.step`` in a CPU timer (one pair of clock reads per step: cheap
-    beside the step); returns the one-element list it adds to [s]."""
-    from humpsim.traffic import controller
-
-    spent = [0.0]
-    step = controller.HumpController.step
-
-    def timed_step(self):
-        t0 = time.process_time()
-        step(self)
-        spent[0] += time.process_time() - t0
-
-    controller.HumpController.step = timed_step
-    return spent
 
 
 def _count_vehicles(per_step):
@@ -648,7 +631,10 @@ def run_whole(scenario_file, out_dir, cache=None):
         "--no-plots",
     ]
     command += ["--baseline-cache", str(cache)] if cache else ["--no-baseline-cache"]
-    return timed_process(command, "humpsim run")
+    timed = timed_process(command, "humpsim run")
+    # Where the run's own CPU went, as it records it (run.json cpu_s).
+    timed["parts"] = json.loads((out_dir / "whole" / "run.json").read_text())["cpu_s"]
+    return timed
 
 
 def whole_table(results, names, cpu=True):
@@ -657,22 +643,34 @@ def whole_table(results, names, cpu=True):
     unit, kind = ("cpu_s", "CPU s") if cpu else ("s", "wall s")
     lines = [
         f"| scenario | step [s] | plain sumo {kind} (no outputs) | humpsim run {kind} "
-        f"| ratio (target <= {WHOLE_TARGET_RATIO}) | with cached baseline {kind} "
-        f"| ratio (target <= {CACHED_TARGET_RATIO}) |",
-        "|---|---:|---:|---:|---:|---:|---:|",
+        f"| ratio (target <= {WHOLE_TARGET_RATIO}) | controllers, ride evaluation "
+        f"| with cached baseline {kind} | ratio (target <= {CACHED_TARGET_RATIO}) "
+        "| controller, ride evaluation |",
+        "|---|---:|---:|---:|---:|---:|---:|---:|---:|",
     ]
     for name in names:
         if (name, "whole") not in results:
             continue
         plain = _fastest(results[name, "plain"], f"total_{unit}")
-        whole = _fastest(results[name, "whole"], f"total_{unit}")
-        cached = _fastest(results[name, "whole+cache"], f"total_{unit}")
+        whole = _fastest_run(results[name, "whole"], f"total_{unit}")
+        cached = _fastest_run(results[name, "whole+cache"], f"total_{unit}")
         step = scenario_files.load_scenario(SCENARIOS[name]).step_length_s
         lines.append(
-            f"| {name} | {step:g} | {plain:.2f} | {whole:.2f} | {whole / plain:.2f} "
-            f"| {cached:.2f} | {cached / plain:.2f} |"
+            f"| {name} | {step:g} | {plain:.2f} | {whole[f'total_{unit}']:.2f} "
+            f"| {whole[f'total_{unit}'] / plain:.2f} | {_shares(whole)} "
+            f"| {cached[f'total_{unit}']:.2f} | {cached[f'total_{unit}'] / plain:.2f} "
+            f"| {_shares(cached)} |"
         )
     return "\n".join(lines)
+
+
+def _shares(run):
+    """The controllers' and the ride evaluation's shares of a whole run's CPU time, as the
+    run recorded them (run.json cpu_s)."""
+    parts = run["parts"]
+    controllers = sum(v for k, v in parts.items() if k.endswith("_controller") and v)
+    total = run["total_cpu_s"]
+    return f"{controllers / total:.0%}, {parts['ride_evaluation'] / total:.0%}"
 
 
 # --- the benchmark ---------------------------------------------------------------------------
@@ -755,7 +753,12 @@ def benchmark(names, repeat, traci, work):
 
 def _fastest(runs, key):
     """The fastest of the repeats: other load on a shared machine only ever slows a run."""
-    return min(r[key] for r in runs)
+    return _fastest_run(runs, key)[key]
+
+
+def _fastest_run(runs, key):
+    """The repeat that was fastest by ``key``."""
+    return min(runs, key=lambda r: r[key])
 
 
 def table(results, names, cpu=True):

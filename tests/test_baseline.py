@@ -58,6 +58,14 @@ def test_repeated_run_reuses_the_baseline_with_identical_results(tmp_path, simul
     assert len(first.crossings) > 20 and first.crossings.baseline_speed_kmh.notna().all()
     assert_same_results(tmp_path / "a", tmp_path / "b")
     assert_same_results(tmp_path / "a", tmp_path / "c")
+    # Where the CPU went: a cached baseline took none; every part within the process's time.
+    spent, cached_spent = first.metadata["cpu_s"], again.metadata["cpu_s"]
+    assert cached_spent["baseline_simulation"] is None is cached_spent["baseline_controller"]
+    for part in spent, cached_spent:
+        assert 0 < part["humps_controller"] < part["humps_simulation"]
+        measured = [v for k, v in part.items() if k != "process" and "controller" not in k and v]
+        assert all(v > 0 for v in measured) and sum(measured) < part["process"]
+    assert 0 < spent["baseline_controller"] < spent["baseline_simulation"]
     # The reused baseline's SUMO outputs are in the run's own folder, as SUMO wrote them
     # (the tripinfo's header comment holds the time it was written).
     assert (tmp_path / "b" / "sumo" / "baseline.fcd.csv").read_bytes() == (

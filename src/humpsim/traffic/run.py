@@ -274,9 +274,11 @@ def _simulate_and_evaluate(
         ),
     }
     bar.set_description(f"{scenario.name}: ride evaluation")
+    evaluation_start_s = time.process_time()
     crossings = evaluate_crossings(
         records["humps"].traces, humps, scenario, vehicle_model, motion=records["humps"].motion
     )
+    evaluation_s = time.process_time() - evaluation_start_s
     baseline = crossing_speeds(
         records["baseline"].traces, humps, records["baseline"].motion
     ).rename(columns={"crossing_speed_mean_kmh": "baseline_speed_kmh"})
@@ -325,6 +327,7 @@ def _simulate_and_evaluate(
         "routing": routing.write_route_choice(work, sumo_dir, scenario, net, humps),
         "network": network_outputs.summary(network),
     }
+    metadata["cpu_s"] = _cpu_breakdown(records, cached, evaluation_s, evaluation_start_s)
     (work / "run.json").write_text(json.dumps(metadata, indent=2, default=str) + "\n")
     return RunResult(crossings, by_hump, by_class, by_design, work, metadata)
 
@@ -393,6 +396,23 @@ class _ProgressLines:
     def _line(self):
         self._last = time.monotonic()
         print(f"{self.desc}: {self.n:.0f}/{self.total:.0f} sim s", file=sys.stderr, flush=True)
+
+
+def _cpu_breakdown(records, cached, evaluation_s, evaluation_start_s):
+    """Where the run's CPU time [s] went: each simulation and its controller (the baseline's
+    none when it came from the cache), the ride evaluation, what followed it (tables, files,
+    plots), and the process so far (its start-up, imports and reading the inputs included)."""
+    spent = {}
+    for label, record in records.items():
+        simulated = not (label == "baseline" and cached)
+        spent[f"{label}_simulation"] = record.cpu_s if simulated else None
+        spent[f"{label}_controller"] = record.controller_cpu_s if simulated else None
+    now_s = time.process_time()
+    return spent | {
+        "ride_evaluation": evaluation_s,
+        "tables_and_files": now_s - evaluation_start_s - evaluation_s,
+        "process": now_s,
+    }
 
 
 def _metadata(scenario, records, crossings, vehicle_model):

@@ -11,8 +11,10 @@ import ctypes
 import glob
 import importlib
 import io
+import math
 import os
 import sys
+import time
 from collections.abc import Callable, Collection, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -42,7 +44,9 @@ class SimulationRecord:
     without a ride model per vClass (ride class "none", left to SUMO by the controller), and
     how SUMO moved the vehicles between steps (``motion``: "euler" or "ballistic",
     :func:`sumo_motion`): the ride evaluation reconstructs the traces' paths so
-    (:func:`humpsim.ride.speed_traces`)."""
+    (:func:`humpsim.ride.speed_traces`); the CPU time [s] the simulation took (``cpu_s``: SUMO's
+    start, steps and close with the controller) and of that the controller's
+    (``controller_cpu_s``)."""
 
     traces: list[CrossingTrace]
     counts: CaptureCounts
@@ -54,6 +58,8 @@ class SimulationRecord:
     outputs: tuple[Path, ...] = ()
     no_ride_model: dict[str, int] = field(default_factory=dict)  # vClass -> pairs left out
     edge_data: Path | None = None
+    cpu_s: float = math.nan
+    controller_cpu_s: float = math.nan
 
 
 def sumo_motion(sumo: ModuleType) -> str:
@@ -255,6 +261,7 @@ def run_simulation(
     end needs ``last_departure_s`` (:func:`run_window`). SUMO's noise output covers
     ``noise_edges`` (:func:`.network_outputs.noise_edges`)."""
     out_dir = Path(out_dir).resolve()  # the output prefix climbs to it from the root
+    start_cpu_s, controller_cpu_s = time.process_time(), 0.0
     sumo = importlib.import_module("traci" if use_traci else "libsumo")
     refused = (sumo.TraCIException, sumo.FatalTraCIError)
     command = sumo_command(scenario, routes, out_dir, prefix, noise_edges=noise_edges)
@@ -294,7 +301,9 @@ def run_simulation(
             while still_running(sumo, end, departing_until):
                 with sumo_console:  # only around SUMO's work: the progress bar writes there too
                     sumo.simulationStep()
+                    step_start_s = time.process_time()  # two clock reads a step: cheap
                     controller.step()
+                    controller_cpu_s += time.process_time() - step_start_s
                 if progress is not None and sumo.simulation.getTime() >= next_report:
                     progress(sumo.simulation.getTime() - begin)
                     next_report += 10.0
@@ -319,6 +328,8 @@ def run_simulation(
         run_outputs(out_dir, prefix),
         dict(sorted(controller.no_ride_model.items())),
         meandata_paths(out_dir, prefix)[1],
+        time.process_time() - start_cpu_s,
+        controller_cpu_s,
     )
 
 
