@@ -2,9 +2,12 @@
 
 import math
 
+import libsumo
 import pytest
+import sumolib
 
 from humpsim.traffic.controller import earliest_arrival_s, earliest_braking_s
+from test_run import CORRIDOR
 
 
 def test_earliest_arrival_is_the_kinematic_bound():
@@ -103,3 +106,26 @@ def test_earliest_braking_is_never_after_the_fastest_motions_braking_step(distan
     # Tight: the continuous motion's root, less the Euler steps' extra distance, is within
     # two steps of the stepped motion's first braking step.
     assert bound > first - 2 * step
+
+
+def test_a_release_order_holds_the_vehicle_on_its_ramp():
+    """The controller bounds a released vehicle's motion by its release order's ramp: SUMO's
+    slowDown to a higher speed raises the speed linearly over its duration and no faster (a
+    car at 5 m/s told to reach 14 m/s in 9 s: 1 m/s more each 1 s step, though its vType
+    could gain 2.6), then hands the vehicle back to its own car following."""
+    libsumo.start([sumolib.checkBinary("sumo"), "-n", str(CORRIDOR), "--step-length", "1"])
+    try:
+        libsumo.route.add("r", ["E0", "E1", "E2", "E3"])
+        libsumo.vehicle.add("v", "r", departSpeed="0")
+        libsumo.vehicle.slowDown("v", 5.0, 5.0)
+        for _ in range(6):
+            libsumo.simulationStep()
+        assert libsumo.vehicle.getSpeed("v") == pytest.approx(5.0)
+        libsumo.vehicle.slowDown("v", 14.0, 9.0)
+        speeds = []
+        for _ in range(9):
+            libsumo.simulationStep()
+            speeds.append(libsumo.vehicle.getSpeed("v"))
+        assert speeds == pytest.approx([6.0 + i for i in range(9)])
+    finally:
+        libsumo.close()

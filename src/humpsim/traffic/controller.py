@@ -72,6 +72,9 @@ _TRACE_LEAD_M = 1.0
 # below its envelope when the braking order ends is let go rather than held.
 _BELOW_ENVELOPE_MS = 1.0
 
+# A vehicle this much [m/s] below its release order's ramp is held up, not on the ramp.
+_OFF_RAMP_MS = 0.1
+
 _FREE, _BRAKE, _HOLD = "free", "brake", "hold"
 _AHEAD, _RECORDING, _RECORDED, _DROPPED = "ahead", "recording", "recorded", "dropped"
 
@@ -283,6 +286,8 @@ class _Vehicle:
     # limit times its speed factor, and the speed orders never ask for more.
     top_speed_ms: float = 0.0
     due_s: float = -math.inf  # the time of its one valid entry in the visit queue
+    # The release order's ramp while it lasts: (end [s], end speed [m/s], rate [m/s^2]).
+    ramp: tuple | None = None
 
 
 class HumpController:
@@ -636,9 +641,35 @@ class HumpController:
         accel, top = driver.max_accel_ms2, max(vehicle.top_speed_ms, speed)
         reach = (speed + accel * step) * step  # the most the next step can cover [m]
         trigger = 2 * reach + _TRACE_LEAD_M  # a trace starts within this of the leading edge
+        # While the release order ramps the speed up (SUMO keeps the vehicle at or below the
+        # ramp), a vehicle on the ramp is no faster than the ramp until it ends: a tighter
+        # bound. One held up below it may catch up faster than the ramp rises.
+        ramp = vehicle.ramp
+        if ramp is not None and now + 1e-6 >= ramp[0]:
+            ramp = vehicle.ramp = None
+        if ramp is not None:
+            ramp_end_s, ramp_top, ramp_accel = ramp
+            ramp_left_s = ramp_end_s - now
+            ramp_speed = ramp_top - ramp_accel * ramp_left_s
+            if speed < ramp_speed - _OFF_RAMP_MS:
+                ramp = None  # for this visit
+            ramp_speed = max(speed, ramp_speed)
 
         def earliest(distance_m):  # the time [s] from now the vehicle can be there at the soonest
+            if ramp is not None:
+                on_ramp = earliest_arrival_s(distance_m, ramp_speed, ramp_top, ramp_accel, step)
+                if on_ramp <= ramp_left_s:
+                    return on_ramp
             return earliest_arrival_s(distance_m, speed, top, accel, step)
+
+        def earliest_braking(distance_m, target_ms, decel_ms2):  # of earliest_braking_s
+            if ramp is not None:
+                on_ramp = earliest_braking_s(
+                    distance_m, ramp_speed, target_ms, ramp_top, ramp_accel, decel_ms2, step
+                )
+                if on_ramp <= ramp_left_s:
+                    return on_ramp
+            return earliest_braking_s(distance_m, speed, target_ms, top, accel, decel_ms2, step)
 
         def within(distance_m, zone_m):
             """When [s from now] to visit for a point ``distance_m`` ahead that the vehicle must
@@ -698,7 +729,15 @@ class HumpController:
         if self.control:
             next_visit = min(
                 next_visit,
-                self._control(vehicle_id, vehicle, now, odometer, speed, reach, earliest, within),
+                self._control(
+                    vehicle_id,
+                    vehicle,
+                    now,
+                    odometer,
+                    speed,
+                    reach,
+                    (earliest, within, earliest_braking),
+                ),
             )
         if not vehicle.pairs and vehicle.mode == _FREE:
             del self._vehicles[vehicle_id]
@@ -799,13 +838,15 @@ class HumpController:
 
     # -- control -------------------------------------------------------------------------
 
-    def _control(self, vehicle_id, vehicle, now, odometer, speed, reach, earliest, within):
-        """The driver's speed orders for the hump it is dealing with (``reach``, ``earliest``,
-        ``within``: :meth:`_visit`). Returns the next visit the control needs."""
+    def _control(self, vehicle_id, vehicle, now, odometer, speed, reach, bounds):
+        """The driver's speed orders for the hump it is dealing with (``reach`` and the
+        ``bounds`` earliest, within and earliest_braking: :meth:`_visit`). Returns the next
+        visit the control needs."""
+        earliest, within, earliest_braking = bounds
         step = self._step_s
         pair = vehicle.mode_pair
         if vehicle.mode == _BRAKE and pair not in vehicle.pairs:
-            self._release(vehicle_id, vehicle, pair, speed)  # past it before braking ended
+            self._release(vehicle_id, vehicle, pair, speed, now)  # past it before braking ended
         elif vehicle.mode == _BRAKE:
             if now + 1e-6 < vehicle.brake_until_s:
                 return vehicle.brake_until_s
@@ -821,7 +862,7 @@ class HumpController:
         elif vehicle.mode == _HOLD:
             if pair in vehicle.pairs:
                 return math.inf  # the rear-clear visit is scheduled with the pair
-            self._release(vehicle_id, vehicle, pair, speed)
+            self._release(vehicle_id, vehicle, pair, speed, now)
         # Free: the next hump that slows the driver.
         ahead = next((p for p in vehicle.pairs if p.slows and p.state != _RECORDED), None)
         if ahead is None:
@@ -838,33 +879,31 @@ class HumpController:
             return math.inf  # passing beside it: no braking; the trace's visit decides
         if to_go <= reach:  # on the hump within a step, already slow enough: hold
             self.sumo.vehicle.setSpeed(vehicle_id, target)
-            vehicle.mode, vehicle.mode_pair = _HOLD, ahead
+            vehicle.mode, vehicle.mode_pair, vehicle.ramp = _HOLD, ahead, None
             return math.inf
         if braking:
             # The braking point is at most one step's travel ahead (the last visit found it
             # beyond): brake now, at about the driver's rate.
             duration = braking_steps(to_go, speed, target, step, self.motion) * step
             self.sumo.vehicle.slowDown(vehicle_id, target, duration)
-            vehicle.mode, vehicle.mode_pair = _BRAKE, ahead
+            vehicle.mode, vehicle.mode_pair, vehicle.ramp = _BRAKE, ahead, None
             vehicle.brake_until_s = now + duration
             return vehicle.brake_until_s
         # Not yet: the earliest time the vehicle can reach its braking point within the
         # drivers' sight, so that braking starts at the first step its condition holds.
-        at_braking_point = earliest_braking_s(
-            to_go, speed, target, vehicle.top_speed_ms, driver.max_accel_ms2, decel, step
-        )
+        at_braking_point = earliest_braking(to_go, target, decel)
         braking = max(at_braking_point, earliest(to_go - self.radius_m))
         return now + min(braking, within(to_go, reach))
 
-    def _release(self, vehicle_id, vehicle, pair, speed):
+    def _release(self, vehicle_id, vehicle, pair, speed, now):
         """Hand the vehicle back: re-accelerate at the driver's rate to its desired speed
         (SUMO takes it back after that), or at once if it is nearly there."""
-        vehicle.mode, vehicle.mode_pair = _FREE, None
+        vehicle.mode, vehicle.mode_pair, vehicle.ramp = _FREE, None, None
         accel = vehicle.driver.accel_ms2
         if pair.desired_ms > speed + accel * self._step_s:
-            self.sumo.vehicle.slowDown(
-                vehicle_id, pair.desired_ms, (pair.desired_ms - speed) / accel
-            )
+            duration = (pair.desired_ms - speed) / accel
+            self.sumo.vehicle.slowDown(vehicle_id, pair.desired_ms, duration)
+            vehicle.ramp = (now + duration, pair.desired_ms, accel)
         else:
             self.sumo.vehicle.setSpeed(vehicle_id, -1.0)
 
