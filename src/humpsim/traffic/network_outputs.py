@@ -258,14 +258,40 @@ def along(
     metre driven (``quantity`` over ``vehicle_km``), over the edges ``driven`` marks (default:
     those anybody drove on); NaN if there are none."""
     rows = edges.loc[weights.index]
-    use = (
-        rows.vehicle_km > 0 if driven is None else driven.loc[weights.index] & (rows.vehicle_km > 0)
+    return _along(
+        rows.length_m.to_numpy(dtype=float),
+        rows.vehicle_km.to_numpy(dtype=float),
+        rows[quantity].to_numpy(dtype=float),
+        weights.to_numpy(dtype=float),
+        _driven(driven, weights.index),
     )
+
+
+def _along(length_m, vehicle_km, quantity, weights, driven):
+    """:func:`along` of one group's edges as arrays (``driven``: bool, one per edge)."""
+    use = driven & (vehicle_km > 0)
     if not use.any():
         return np.nan
-    rows, w = rows[use], weights[use]
-    per_km = rows[quantity] / rows.vehicle_km
-    return float((w * rows.length_m / 1000.0 * per_km).sum(min_count=1))  # NaN: not written
+    per_km = quantity[use] / vehicle_km[use]
+    return _sum(weights[use] * length_m[use] / 1000.0 * per_km, min_count=1)  # NaN: not written
+
+
+def _driven(driven, edge_ids):
+    """``driven`` (a bool Series by edge id, or None: every edge) of ``edge_ids`` as an array."""
+    if driven is None:
+        return np.ones(len(edge_ids), dtype=bool)
+    return driven.loc[edge_ids].to_numpy(dtype=bool)
+
+
+def _sum(values, min_count=0):
+    """The sum of ``values`` without the NaN ones as pandas' ``Series.sum`` adds them (the
+    same numbers in the same order: the same float), NaN if fewer than ``min_count`` are
+    not NaN. The street figures are summed over a few edges at a time: numpy, not pandas,
+    whose overhead per call was most of the network tables' time."""
+    present = ~np.isnan(values)
+    if np.count_nonzero(present) < min_count:
+        return np.nan
+    return float(np.where(present, values, 0.0).sum())
 
 
 def group_figures(edges: pd.DataFrame, weights: pd.Series, driven: pd.Series | None = None) -> dict:
@@ -274,23 +300,29 @@ def group_figures(edges: pd.DataFrame, weights: pd.Series, driven: pd.Series | N
     per-vehicle travel time [s] and CO2 [g] (:func:`along` over the ``driven`` edges),
     pollutant totals [g] and per vehicle-km [g/km], noise per metre [dB(A)]."""
     rows = edges.loc[weights.index]
-    length_m = float((weights * rows.length_m).sum())
-    vkm, vh = float(rows.vehicle_km.sum()), float(rows.vehicle_h.sum())
+
+    def column(name):
+        return rows[name].to_numpy(dtype=float)
+
+    w, use = weights.to_numpy(dtype=float), _driven(driven, weights.index)
+    length, driven_km, hours = column("length_m"), column("vehicle_km"), column("vehicle_h")
+    vkm, vh = _sum(driven_km), _sum(hours)
     figures = {
-        "length_m": length_m,
+        "length_m": _sum(w * length),
         "vehicle_km": vkm,
         "vehicle_h": vh,
         "speed_kmh": vkm / vh if vh > 0 else np.nan,
-        "travel_time_s": 3600.0 * along(rows.assign(t=rows.vehicle_h), weights, "t", driven),
-        "time_loss_s": float(rows.time_loss_s.sum()),
-        "co2_g_per_vehicle": along(rows, weights, "co2_g", driven),
+        "travel_time_s": 3600.0 * _along(length, driven_km, hours, w, use),
+        "time_loss_s": _sum(column("time_loss_s")),
+        "co2_g_per_vehicle": _along(length, driven_km, column("co2_g"), w, use),
     }
     for name in EMISSIONS:
-        figures[f"{name}_g"] = float(rows[f"{name}_g"].sum(min_count=1))
+        figures[f"{name}_g"] = _sum(column(f"{name}_g"), min_count=1)
         figures[f"{name}_g_per_vkm"] = figures[f"{name}_g"] / vkm if vkm > 0 else np.nan
-    heard = rows[rows.noise_dba.notna()]  # noise is measured on the humped streets only
+    noise = column("noise_dba")
+    heard = ~np.isnan(noise)  # noise is measured on the humped streets only
     figures["noise_per_m_dba"] = (
-        level_per_m_db(heard.noise_dba, float(heard.length_m.sum())) if len(heard) else np.nan
+        level_per_m_db(noise[heard], _sum(length[heard])) if heard.any() else np.nan
     )
     return figures
 

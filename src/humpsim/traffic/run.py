@@ -654,8 +654,9 @@ def corridor_tables(
                 }
             )
         )
+        tracks = _tracks(fcd)
         for hump_id, distance in midpoints:
-            at = _speeds_at(fcd, distance)
+            at = _speeds_at(tracks, distance)
             if len(at):
                 midway.append(
                     {
@@ -668,7 +669,7 @@ def corridor_tables(
                     }
                 )
         durations[label] = _corridor_times(
-            fcd, starts[edges[-1]] + net.getEdge(edges[-1]).getLength()
+            tracks, starts[edges[-1]] + net.getEdge(edges[-1]).getLength()
         )
     if "humps" not in durations:
         return empty | {"hump_distances_m": hump_at}
@@ -707,7 +708,9 @@ def _read_fcd(path, starts):
             }
         )
     frame = frame[columns].dropna()
-    edge = frame.vehicle_lane.str.rsplit("_", n=1).str[0]
+    # A lane's id is its edge's and "_<index>": split once per lane, not once per record.
+    lane_edge = {lane: lane.rsplit("_", 1)[0] for lane in frame.vehicle_lane.unique()}
+    edge = frame.vehicle_lane.map(lane_edge)
     frame = frame[edge.isin(starts.keys())]
     return pd.DataFrame(
         {
@@ -719,25 +722,38 @@ def _read_fcd(path, starts):
     )
 
 
-def _speeds_at(fcd, distance_m):
-    """Each vehicle's speed [km/h] where it passed ``distance_m``, interpolated in position."""
+def _tracks(fcd):
+    """Each vehicle's records in ``fcd`` (:func:`_read_fcd`) as (vehicle id, times [s],
+    distances [m], speeds [km/h]), vehicles in the order of their ids, each one's records in
+    the file's order: what ``fcd.groupby("vehicle_id")`` yields, split once for every use."""
+    codes, ids = pd.factorize(fcd.vehicle_id, sort=True)
+    order = np.argsort(codes, kind="stable")
+    ends = np.cumsum(np.bincount(codes, minlength=len(ids)))[:-1]
+
+    def split(column):
+        return np.split(fcd[column].to_numpy()[order], ends)
+
+    return list(zip(ids, split("time_s"), split("distance_m"), split("speed_kmh")))
+
+
+def _speeds_at(tracks, distance_m):
+    """Each vehicle's speed [km/h] where it passed ``distance_m``, interpolated in position
+    (``tracks``: :func:`_tracks`)."""
     speeds = []
-    for _, rows in fcd.groupby("vehicle_id"):
-        d = rows.distance_m.to_numpy()
+    for _, _, d, speed_kmh in tracks:
         if d.size > 1 and d[0] <= distance_m <= d[-1] and np.all(np.diff(d) >= 0):
-            speeds.append(np.interp(distance_m, d, rows.speed_kmh.to_numpy()))
+            speeds.append(np.interp(distance_m, d, speed_kmh))
     return np.asarray(speeds)
 
 
-def _corridor_times(fcd, corridor_length_m, margin_m=30.0):
+def _corridor_times(tracks, corridor_length_m, margin_m=30.0):
     """Time [s] each vehicle took from ``margin_m`` after the corridor's start to ``margin_m``
-    before its end, interpolated in SUMO's FCD (1 s records); only vehicles that drove that
-    whole stretch within the simulation (the margins let vehicles enter and leave at the
-    ends' junctions)."""
+    before its end, interpolated in SUMO's FCD (1 s records; ``tracks``: :func:`_tracks`);
+    only vehicles that drove that whole stretch within the simulation (the margins let
+    vehicles enter and leave at the ends' junctions)."""
     start, end = margin_m, corridor_length_m - margin_m
     rows = []
-    for vehicle_id, track in fcd.groupby("vehicle_id"):
-        d, t = track.distance_m.to_numpy(), track.time_s.to_numpy()
+    for vehicle_id, t, d, _ in tracks:
         if d[0] <= start and d[-1] >= end and np.all(np.diff(d) >= 0):
             rows.append((vehicle_id, np.interp(end, d, t) - np.interp(start, d, t)))
     return pd.DataFrame(rows, columns=["vehicle_id", "duration_s"])
