@@ -63,6 +63,8 @@ from typing import TYPE_CHECKING
 import numpy as np
 import pandas as pd
 
+from ..tables import write_csv
+
 if TYPE_CHECKING:  # annotations only: sumolib is imported after `import sumo` (simulate)
     import sumolib
 
@@ -530,11 +532,11 @@ def write_tables(tables: Mapping, out_dir: str | Path) -> list[Path]:
     paths = []
     for name in ("edges", "streets", "designs"):
         paths.append(out_dir / f"network_{name}.csv")
-        tables[name].to_csv(paths[-1], index=False, float_format="%.6g")
+        write_csv(tables[name], paths[-1])
     totals = pd.DataFrame.from_dict(tables["totals"], orient="index")
     totals.index.name = "run"
     paths.append(out_dir / "network_totals.csv")
-    totals.reset_index().to_csv(paths[-1], index=False, float_format="%.6g")
+    write_csv(totals.reset_index(), paths[-1])
     return paths
 
 

@@ -46,6 +46,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 import pandas as pd
 
+from ..tables import write_csv
 from . import driver
 
 if TYPE_CHECKING:  # annotations only: scenario imports this module
@@ -391,7 +392,7 @@ def write_route_choice(
         for label in ("baseline", "humps")
     }
     table = route_choice(routes, humped)
-    table.to_csv(Path(work) / "route_choice.csv", index=False, float_format="%.6g")
+    write_csv(table, Path(work) / "route_choice.csv")
     summary: dict = {
         "hump_aware": routing.hump_aware,
         "adapt_to_traffic": routing.adapt_to_traffic,

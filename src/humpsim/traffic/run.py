@@ -29,6 +29,7 @@ import pandas as pd
 from .. import __version__, ride
 from ..comfort import THRESHOLDS
 from ..provenance import provenance
+from ..tables import write_csv
 from ..vehicles import flat_parameters
 from . import baseline as baselines
 from . import humps as hump_files
@@ -300,10 +301,10 @@ def _simulate_and_evaluate(
     by_design = by_design.merge(network_outputs.design_columns(network), on="design", how="left")
     network_outputs.write_tables(network, work)
     crossings.to_parquet(work / "crossings.parquet", index=False)
-    crossings.to_csv(work / "crossings.csv", index=False, float_format="%.6g")
+    write_csv(crossings, work / "crossings.csv")
     for name, table in (("by_hump", by_hump), ("by_class", by_class), ("by_design", by_design)):
-        table.to_csv(work / f"summary_{name}.csv", index=False, float_format="%.6g")
-    corridor["profile"].to_csv(work / "speed_along_corridor.csv", index=False, float_format="%.6g")
+        write_csv(table, work / f"summary_{name}.csv")
+    write_csv(corridor["profile"], work / "speed_along_corridor.csv")
     if plots:
         from .plots import write_run_plots
 
