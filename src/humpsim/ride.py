@@ -837,11 +837,12 @@ def speed_traces(
         traces, profile.length_m + offsets_m.max(), dt_s, motion
     )
     # The path is non-decreasing, so each axle is on the hump for one run of samples.
+    crossing_of = np.repeat(np.arange(len(starts)), row_lengths)  # each sample's crossing
     values, first, count = [], [], []
     for offset_m in offsets_m:
         shifted = positions - offset_m
         on_hump = np.flatnonzero((shifted >= 0.0) & (shifted <= profile.length_m))
-        crossing = np.searchsorted(starts, on_hump, side="right") - 1
+        crossing = crossing_of[on_hump]
         count_a = np.bincount(crossing, minlength=len(starts))
         first_a = np.zeros(len(starts), dtype=np.int64)
         has = count_a > 0

@@ -526,24 +526,22 @@ def evaluate_crossings(
     then ``<occupant>_<metric>`` and ``<axle>_<metric>`` of each class's outputs (empty in
     the rows of classes without that output)."""
     by_id = {h.id: h for h in humps}
+    design = {h.id: h.design for h in humps}  # a hump's design name is formatted on each use
     speeds = crossing_speeds(traces, humps, motion)
-    rows = []
-    for trace in traces:
-        rows.append(
-            {
-                "vehicle_id": trace.vehicle_id,
-                "vtype": trace.vtype,
-                "vclass": trace.vclass,
-                "ride_class": trace.ride_class,
-                "hump_id": trace.hump_id,
-                "design": by_id[trace.hump_id].design,
-                "emergency": trace.emergency,
-                "desired_speed_kmh": trace.desired_speed_ms * 3.6,
-                "target_speed_kmh": trace.target_speed_ms * 3.6,
-                "approach_speed_kmh": trace.approach_speed_ms * 3.6,
-            }
-        )
-    frame = pd.DataFrame(rows)
+    frame = pd.DataFrame(
+        {
+            "vehicle_id": [t.vehicle_id for t in traces],
+            "vtype": [t.vtype for t in traces],
+            "vclass": [t.vclass for t in traces],
+            "ride_class": [t.ride_class for t in traces],
+            "hump_id": [t.hump_id for t in traces],
+            "design": [design[t.hump_id] for t in traces],
+            "emergency": [t.emergency for t in traces],
+            "desired_speed_kmh": [t.desired_speed_ms * 3.6 for t in traces],
+            "target_speed_kmh": [t.target_speed_ms * 3.6 for t in traces],
+            "approach_speed_kmh": [t.approach_speed_ms * 3.6 for t in traces],
+        }
+    )
     rated = [f"rated_{m}" for m in ride.OCCUPANT_METRICS]
     if frame.empty:
         columns = [
