@@ -913,6 +913,11 @@ def trace_kinematics(traces: Iterable, length_m: float, motion: str = "hermite")
 
 _CROSSING_GRID = 64  # intervals of a trace step searched for a crossing: see _crossing_time
 
+# The path's helpers (_interval, _stop_time, _path, _path_speed, _hermite, _speed_at) are
+# inlined into the kernels (numba's inline="always": the same operations, the same floats):
+# called, each call paid for counting the references of its three arrays, 9/10 of
+# _path_kernel's time at one call per 2 ms sample.
+
 
 def _prepare_traces(traces, length_m, motion="hermite"):
     """Check ``traces`` and prepare them, laid one after another, in one compiled pass.
@@ -1017,14 +1022,14 @@ def _path_kernel(samples, offsets, kept, entry_time, dt, starts, row_lengths, po
             positions[starts[i] + k] = max(_path(t, x, v, entry_time[i] + dt * k, motion), 0.0)
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, inline="always")
 def _interval(t, query):
     """The index k of the sample interval [t[k], t[k + 1]] holding ``query`` (the first or
     last interval beyond the ends)."""
     return min(max(np.searchsorted(t, query, side="right") - 1, 0), t.shape[0] - 2)
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, inline="always")
 def _stop_time(x, v, h, k):
     """Within a ballistic step k of ``h`` [s] that ends at rest having covered less than
     half the step at its start speed: the time [s] into the step at which an even
@@ -1035,7 +1040,7 @@ def _stop_time(x, v, h, k):
     return np.inf
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, inline="always")
 def _path(t, x, v, query, motion):
     """Position [m] at time ``query`` [s] along the path of samples ``t`` [s], ``x`` [m],
     ``v`` [m/s] moving as ``motion`` (an index of :data:`MOTIONS`)."""
@@ -1051,7 +1056,7 @@ def _path(t, x, v, query, motion):
     return _hermite(t, x, v, query)
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, inline="always")
 def _path_speed(t, x, v, query, motion):
     """Speed [m/s] at time ``query`` [s] along the path of :func:`_path`."""
     k = _interval(t, query)
@@ -1068,7 +1073,7 @@ def _path_speed(t, x, v, query, motion):
     return (d00 * x[k] + d01 * x[k + 1]) / h + d10 * v[k] + d11 * v[k + 1]
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, inline="always")
 def _hermite(t, x, v, query):
     """Cubic Hermite interpolation [m] of positions ``x`` [m] with slopes ``v`` [m/s] at
     increasing times ``t`` [s], evaluated at ``query`` [s] (extrapolated by the end cubics)."""
@@ -1110,7 +1115,7 @@ def _crossing_time(t, x, v, target_m, grid, motion):
     return time_s
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, inline="always")
 def _speed_at(x, v, target_m):
     """Speed [m/s] interpolated linearly in position at ``target_m`` [m], constant past the
     ends (as ``np.interp``)."""
