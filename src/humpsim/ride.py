@@ -913,10 +913,10 @@ def trace_kinematics(traces: Iterable, length_m: float, motion: str = "hermite")
 
 _CROSSING_GRID = 64  # intervals of a trace step searched for a crossing: see _crossing_time
 
-# The path's helpers (_interval, _stop_time, _path, _path_speed, _hermite, _speed_at) are
-# inlined into the kernels (numba's inline="always": the same operations, the same floats):
-# called, each call paid for counting the references of its three arrays, 9/10 of
-# _path_kernel's time at one call per 2 ms sample.
+# The path's helpers (_interval, _stop_time, _path, _path_speed, _hermite, _speed_at,
+# _crossing_time) are inlined into the kernels (numba's inline="always": the same operations,
+# the same floats): called, they cost 9/10 of _path_kernel's time (one call per 2 ms sample)
+# and of _trace_kernel's, for passing their arrays.
 
 
 def _prepare_traces(traces, length_m, motion="hermite"):
@@ -1085,7 +1085,7 @@ def _hermite(t, x, v, query):
     return h00 * x[k] + h10 * h * v[k] + h01 * x[k + 1] + h11 * h * v[k + 1]
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, inline="always")
 def _crossing_time(t, x, v, target_m, grid, motion):
     """First time [s] the path (``motion``, :func:`_path`) reaches ``target_m`` [m]: inside
     the trace interval where it is crossed, on a grid of 1/64 of the interval, then linearly
