@@ -915,8 +915,8 @@ _CROSSING_GRID = 64  # intervals of a trace step searched for a crossing: see _c
 
 # The path's helpers (_interval, _stop_time, _path, _path_speed, _hermite, _speed_at,
 # _crossing_time) are inlined into the kernels (numba's inline="always": the same operations,
-# the same floats): called, they cost 9/10 of _path_kernel's time (one call per 2 ms sample)
-# and of _trace_kernel's, for passing their arrays.
+# the same floats): as calls they took 9/10 of _path_kernel's time (one call per 2 ms sample)
+# and of _trace_kernel's.
 
 
 def _prepare_traces(traces, length_m, motion="hermite"):
