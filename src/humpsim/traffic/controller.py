@@ -6,8 +6,11 @@ the humps on its route and the odometer readings at their leading edges
 is only looked at ("visited") when something can happen: each visit reads its odometer and
 speed, acts, and schedules the next visit at the earliest time the next event can come, from
 the distance to it (:func:`earliest_arrival_s`: no faster than the route's top speed limit
-times the vehicle's speed factor, no harder acceleration than its own). Per (vehicle, hump)
-pair the events are:
+times the vehicle's speed factor, no harder acceleration than its own, in SUMO's Euler steps;
+while a release order's ramp lasts, no faster than the ramp). A point the vehicle must be seen
+short of (the approach point, the leading edge) is visited on the step before the first step
+it could reach it, so that a vehicle that speeds up between visits is never past it, whatever
+the step length. Per (vehicle, hump) pair the events are:
 
 - the approach point (``approach_m`` ahead of the leading edge): two visits one step apart
   straddle it, and the approach speed is interpolated between them (hump run only);
