@@ -379,6 +379,35 @@ def test_bad_scenario_exit_2_and_no_result_dir(tmp_path):
     assert not list(tmp_path.glob(".out.partial-*"))
 
 
+def test_a_run_without_plots_loads_no_library_it_does_not_use(tmp_path):
+    # Every `humpsim run` process pays for what it imports (scipy.signal and scipy.stats
+    # alone: about 0.6 s of CPU). A run of sinusoidal humps needs scipy.linalg (the exact
+    # discretisation) and nothing of scipy's signal processing, statistics, optimisers,
+    # splines or FFT; without plots, no matplotlib.
+    unused = ["scipy.signal", "scipy.stats", "scipy.optimize", "scipy.interpolate", "scipy.fft"]
+    unused.append("matplotlib")
+    scenario = write_scenario(tmp_path, duration_s=100, mix={"car": 0.8, "bus": 0.2})
+    out = tmp_path / "out"
+    argv = ["run", str(scenario), "--out", str(out), "--quiet", "--no-plots"]
+    completed = subprocess.run(
+        [
+            sys.executable,
+            "-c",
+            "import json, sys; from humpsim import cli; code = cli.main(sys.argv[1:]); "
+            "print(json.dumps([code, sorted(sys.modules)]))",
+            *argv,
+        ],
+        capture_output=True,
+        text=True,
+        check=True,
+    )
+    code, modules = json.loads(completed.stdout.strip().splitlines()[-1])
+    assert code == 0
+    assert len(pd.read_csv(out / "crossings.csv")) > 0  # the ride solver did run
+    assert "scipy.linalg" in modules
+    assert [name for name in unused if name in modules] == []
+
+
 def test_users_own_sumocfg(tmp_path):
     """A scenario may point at any existing .sumocfg plus a hump file."""
     from humpsim.traffic import scenario as scenario_files

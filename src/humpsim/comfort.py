@@ -14,9 +14,7 @@ References
 from __future__ import annotations
 
 import numpy as np
-import scipy.fft
 import scipy.linalg
-import scipy.signal
 from numpy.typing import ArrayLike
 
 Metric = float | np.ndarray  # one value, or one per row of a batch
@@ -170,10 +168,21 @@ def weighting_state_space(
     -------
     A, B, C, D : ndarray
         x' = A x + B a, a_w = C x + D a, with a and a_w in [m/s^2] and t in [s]; balanced
-        (``scipy.linalg.matrix_balance``): the companion form of ``zpk2ss`` has entries from
+        (``scipy.linalg.matrix_balance``): the controller canonical form has entries from
         1e-7 to 1e13, which makes its eigenvectors useless to a modal solver.
     """
-    A, B, C, D = scipy.signal.zpk2ss(*weighting_zpk(name))
+    zeros, poles, gain = weighting_zpk(name)
+    # The controller canonical form of gain prod(s - zeros) / prod(s - poles), as
+    # scipy.signal.zpk2ss builds it, written out: importing scipy.signal costs every run about
+    # 0.5 s of CPU. W is strictly proper (Hl's two poles), so D = 0.
+    numerator = gain * np.poly(zeros)
+    denominator = np.poly(poles)  # monic: its leading coefficient is 1
+    n = denominator.size - 1
+    A = np.vstack([-denominator[1:], np.eye(n - 1, n)])
+    B = np.eye(n, 1)
+    C = np.zeros((1, n))
+    C[0, n - numerator.size :] = numerator
+    D = np.zeros((1, 1))
     _, (scale, _) = scipy.linalg.matrix_balance(A, permute=False, separate=True)
     return A * (1 / scale)[:, None] * scale[None, :], B / scale[:, None], C * scale[None, :], D
 
@@ -238,6 +247,8 @@ def weight_record(accel_ms2: ArrayLike, fs_hz: float, name: str = "Wk") -> np.nd
     ValueError
         If the record and its padding exceed :data:`MAX_WEIGHTING_SAMPLES`.
     """
+    import scipy.fft  # here, not at the top: only a measured record needs it, not a run
+
     a = np.asarray(accel_ms2, dtype=float)
     n = a.shape[-1]
     if not weighting_samples(n, fs_hz) <= MAX_WEIGHTING_SAMPLES:

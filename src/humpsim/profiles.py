@@ -28,7 +28,6 @@ from typing import ClassVar
 import numpy as np
 from numpy.polynomial import Polynomial
 from numpy.typing import ArrayLike
-from scipy.interpolate import make_interp_spline, make_splrep
 
 MAX_HEIGHT_M = 1.0
 """The highest hump a profile may have [m]: road humps and tables are 0.05-0.2 m high; far
@@ -390,6 +389,9 @@ class C2Spline(Profile):
     def rising_half(values):
         """The rising half z/h [-] over u = 2x/L [-] through the offsets ``values`` (y_i) as a
         quintic B-spline, unchecked (an optimiser may try shapes that fall back)."""
+        # here, not at the top: only spline shapes need scipy.interpolate (0.2 s to load)
+        from scipy.interpolate import make_interp_spline
+
         y = np.asarray(values, dtype=float)
         u = np.linspace(0.0, 1.0, y.size + 2)
         return make_interp_spline(
@@ -495,6 +497,9 @@ class Measured(Profile):
 
     @cached_property
     def _spline(self):
+        # here, not at the top: only measured profiles need scipy.interpolate (0.2 s to load)
+        from scipy.interpolate import make_splrep
+
         residual = len(self.x_m) * (self.smoothing or 0.0) ** 2  # allowed sum of squares [m^2]
         return make_splrep(np.asarray(self.x_m), np.asarray(self.z_m), k=5, s=residual)
 

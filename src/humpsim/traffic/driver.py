@@ -49,8 +49,6 @@ from dataclasses import dataclass, field, fields, replace
 
 import numpy as np
 import pandas as pd
-import scipy.optimize
-import scipy.stats
 from numpy.typing import ArrayLike
 
 from .. import ride
@@ -479,6 +477,8 @@ def exceedance_share(
     emergency) lognormal tolerances; H stays within the envelope's speed grid. SUMO's
     truncation of the speed factor (0.2-2) is ignored. Vectorised over ``speed_kmh``.
     """
+    import scipy.stats  # here, not at the top: a run never needs it, and it takes 0.5 s to load
+
     base = model.tolerance_median_g * model.class_factor(ride_class)
     if emergency:
         groups = ((1.0, base * model.emergency_urgency_factor),)
@@ -512,6 +512,8 @@ def crossing_speed_percentile_kmh(
     :func:`exceedance_share` inverted by root finding; population and parameters as there.
     Clipped to the envelope's speed grid (5-80 km/h by default).
     """
+    import scipy.optimize  # here, not at the top: a run never needs it (0.1 s to load)
+
     v = envelope.speeds_kmh
 
     def excess(x):
@@ -737,6 +739,7 @@ def _fit_urgency(model, fire, anchor=EMERGENCY_ANCHOR, bounds=(1.0, 10.0)):
     """``model`` with the ``emergency_urgency_factor`` that puts the fire engine's median crew
     on call at ``anchor``'s target speed (root of the V50 error in ``bounds``, or the bound
     nearest to it)."""
+    import scipy.optimize  # here, not at the top: a run never needs it (0.1 s to load)
 
     def with_factor(factor):
         return DriverModel.from_dict(model.to_dict() | {"emergency_urgency_factor": factor})
@@ -779,6 +782,8 @@ def calibrate(
     ``vehicle_model`` (default: each class's default model). Takes a few seconds (envelopes
     are cached).
     """
+    import scipy.optimize  # here, not at the top: a run never needs it (0.1 s to load)
+
     base = base or DriverModel()
     car, bus = (get_vehicle(c, vehicle_model) for c in ("passenger", "bus"))
     params = base.to_dict()
