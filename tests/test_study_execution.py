@@ -161,3 +161,22 @@ def test_run_processes_end_when_the_study_process_dies(tmp_path, capsys):
     code, _, err = run(["study", str(study), "--out", str(out), "--quiet"], capsys)
     assert code == 0, err
     assert not list(out.glob("runs/*/.result.partial-*"))
+
+
+def test_a_run_process_does_not_load_the_studys_statistics():
+    # Each run of a study is a process of humpsim.study.study, which pays for what that module
+    # imports; the t quantiles (scipy.stats, 0.5 s to load) are the pooling study process's.
+    # What the run itself loads is tested in test_run.py.
+    completed = subprocess.run(
+        [
+            sys.executable,
+            "-c",
+            "import json, sys, humpsim.study.study; print(json.dumps(sorted(sys.modules)))",
+        ],
+        capture_output=True,
+        text=True,
+        check=True,
+    )
+    modules = json.loads(completed.stdout)
+    assert "humpsim.study.statistics" in modules
+    assert "scipy.stats" not in modules

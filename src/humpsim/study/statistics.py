@@ -30,7 +30,6 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import stats
 
 UNBOUNDED = (-math.inf, math.inf)
 
@@ -48,6 +47,10 @@ def t_half_width(std, runs, confidence):
     confidence : float
         Confidence level 1 - a, e.g. 0.95.
     """
+    # here, not at the top: every study run's process imports this module and needs none of
+    # scipy.stats (0.5 s to load); only the study process that pools the runs does
+    from scipy import stats
+
     runs = np.asarray(runs, dtype=float)
     enough = runs >= 2
     t = stats.t.ppf(0.5 + confidence / 2, np.where(enough, runs - 1, 1))
@@ -199,6 +202,8 @@ def paired_difference(a: Sequence[float], b: Sequence[float], confidence: float)
     if std == 0.0:
         p = 1.0 if mean == 0.0 else 0.0
     else:
+        from scipy import stats  # here, not at the top: as in t_half_width
+
         p = float(2.0 * stats.t.sf(abs(mean) / (std / math.sqrt(n)), n - 1))
     return Difference(n, mean, mean - half, mean + half, p)
 
