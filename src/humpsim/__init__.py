@@ -10,3 +10,7 @@ try:
     __version__ = version("humpsim")
 except PackageNotFoundError:  # running from a source tree without installing
     __version__ = "0+unknown"
+
+from .compiled import ensure_cache_dir
+
+ensure_cache_dir()  # before any module compiles: numba refuses cache=True it cannot write
