@@ -194,6 +194,7 @@ def test_end_is_set_with_duration_s_not_sumo_options(own_scenario, tmp_path, cap
     code, _, err = run(["run", "ended.toml", "--out", "res", "--quiet"], capfd)
     assert code == 2 and len(err.strip().splitlines()) == 1
     assert "sumo.options[0]: '--end' sets an option humpsim sets itself" in err
+    assert "give the scenario's duration_s (or the sumocfg's <end>)" in err
     assert not Path("res").exists()
 
 

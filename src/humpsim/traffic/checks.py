@@ -43,6 +43,9 @@ SHORT_OPTIONS = {
 }
 """SUMO's one-letter forms of the options humpsim sets itself (``sumo --help``)."""
 
+_SCENARIO_FIELD_OF = {"begin": "begin_s", "end": "duration_s", "step-length": "step_length_s"}
+"""SUMO's time options humpsim sets, and the scenario field that sets each."""
+
 # Besides those on its command line, TraCI sets these when it starts SUMO.
 _TRACI_OPTIONS = {"remote-port", "num-clients"}
 
@@ -106,6 +109,12 @@ def check_before_sumo(scenario: Scenario, net: sumolib.net.Net, own_options: Ite
     reserved = set(own_options) | _TRACI_OPTIONS
     for i, option in enumerate(scenario.sumo_options):
         name = option_name(option)
+        if name in _SCENARIO_FIELD_OF:
+            fail(
+                f"sumo.options[{i}]",
+                f"{option!r} sets an option humpsim sets itself: give the scenario's "
+                f"{_SCENARIO_FIELD_OF[name]} (or the sumocfg's <{name}>)",
+            )
         if name in reserved:
             fail(
                 f"sumo.options[{i}]",
