@@ -451,9 +451,15 @@ def test_traci_fallback_gives_the_same_results(tmp_path):
         mix={"car": 0.9, "truck": 0.1},
     )
     with_libsumo = run_scenario(scenario, tmp_path / "a", progress=False).crossings
-    with_traci = run_scenario(scenario, tmp_path / "b", progress=False, use_traci=True).crossings
+    traci_run = run_scenario(scenario, tmp_path / "b", progress=False, use_traci=True)
+    with_traci = traci_run.crossings
     assert len(with_libsumo) > 100
     pd.testing.assert_frame_equal(with_libsumo, with_traci)
+    # TraCI's SUMO runs in a process of its own, counted in the simulation's CPU time and in
+    # the process's: the parts stay within the whole.
+    spent = traci_run.metadata["cpu_s"]
+    assert spent["humps_simulation"] > spent["humps_controller"] > 0
+    assert spent["baseline_simulation"] + spent["humps_simulation"] < spent["process"]
     entry = with_libsumo[["entry_time_s", "hump_id", "vehicle_id"]]
     assert entry.equals(entry.sort_values(list(entry.columns)).reset_index(drop=True))
 

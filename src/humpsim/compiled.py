@@ -45,7 +45,8 @@ def fallback_cache_dir(
         return None
     if user_cache is not None and can_write(user_cache / "numba"):
         return None
-    return str(Path(tempfile.gettempdir()) / f"humpsim-numba-{os.getuid()}")
+    user = os.getuid() if hasattr(os, "getuid") else environ.get("USERNAME", "user")  # Windows
+    return str(Path(tempfile.gettempdir()) / f"humpsim-numba-{user}")
 
 
 def ensure_cache_dir() -> None:

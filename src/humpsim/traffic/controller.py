@@ -61,6 +61,7 @@ import math
 import zlib
 from collections import Counter
 from dataclasses import dataclass, field
+from typing import NamedTuple
 
 import numpy as np
 
@@ -74,9 +75,6 @@ _TRACE_LEAD_M = 1.0
 # A vehicle that has braked early (held up by a leader) and is more than this much [m/s]
 # below its envelope when the braking order ends is let go rather than held.
 _BELOW_ENVELOPE_MS = 1.0
-
-# A vehicle this much [m/s] below its release order's ramp is held up, not on the ramp.
-_OFF_RAMP_MS = 0.1
 
 _FREE, _BRAKE, _HOLD = "free", "brake", "hold"
 _AHEAD, _RECORDING, _RECORDED, _DROPPED = "ahead", "recording", "recorded", "dropped"
@@ -278,6 +276,16 @@ class _Pair:
         return self.target_ms < self.desired_ms
 
 
+class _Ramp(NamedTuple):
+    """A release order (``vehicle.slowDown`` to a higher speed): SUMO raises the commanded
+    speed linearly to ``speed_ms`` [m/s] at ``end_s`` [s] at ``accel_ms2`` [m/s^2] and keeps
+    the vehicle at or below it, held up or not."""
+
+    end_s: float
+    speed_ms: float
+    accel_ms2: float
+
+
 @dataclass(eq=False)
 class _Vehicle:
     driver: _Driver
@@ -289,8 +297,7 @@ class _Vehicle:
     # limit times its speed factor, and the speed orders never ask for more.
     top_speed_ms: float = 0.0
     due_s: float = -math.inf  # the time of its one valid entry in the visit queue
-    # The release order's ramp while it lasts: (end [s], end speed [m/s], rate [m/s^2]).
-    ramp: tuple | None = None
+    ramp: _Ramp | None = None  # the release order's, while it lasts
 
 
 class HumpController:
@@ -641,38 +648,39 @@ class HumpController:
         speed = getters.getSpeed(vehicle_id)
         driver = vehicle.driver
         step = self._step_s
-        accel, top = driver.max_accel_ms2, max(vehicle.top_speed_ms, speed)
+        accel, top = driver.max_accel_ms2, vehicle.top_speed_ms
         reach = (speed + accel * step) * step  # the most the next step can cover [m]
         trigger = 2 * reach + _TRACE_LEAD_M  # a trace starts within this of the leading edge
-        # While the release order ramps the speed up (SUMO keeps the vehicle at or below the
-        # ramp), a vehicle on the ramp is no faster than the ramp until it ends: a tighter
-        # bound. One held up below it may catch up faster than the ramp rises.
+        # While a release order ramps the speed up, the vehicle is no faster than the ramp
+        # (from the ramp's speed now, at its rate) until it ends: a second bound, the tighter
+        # for a vehicle on the ramp; one held up below it is bounded tighter by its own speed.
         ramp = vehicle.ramp
-        if ramp is not None and now + 1e-6 >= ramp[0]:
+        if ramp is not None and now + 1e-6 >= ramp.end_s:
             ramp = vehicle.ramp = None
         if ramp is not None:
-            ramp_end_s, ramp_top, ramp_accel = ramp
-            ramp_left_s = ramp_end_s - now
-            ramp_speed = ramp_top - ramp_accel * ramp_left_s
-            if speed < ramp_speed - _OFF_RAMP_MS:
-                ramp = None  # for this visit
-            ramp_speed = max(speed, ramp_speed)
+            ramp_left_s = ramp.end_s - now
+            ramp_speed = max(speed, ramp.speed_ms - ramp.accel_ms2 * ramp_left_s)
+
+        def tighter(general_s, on_ramp_s):  # the later of two bounds, the ramp's while it lasts
+            return max(general_s, on_ramp_s) if on_ramp_s <= ramp_left_s else general_s
 
         def earliest(distance_m):  # the time [s] from now the vehicle can be there at the soonest
-            if ramp is not None:
-                on_ramp = earliest_arrival_s(distance_m, ramp_speed, ramp_top, ramp_accel, step)
-                if on_ramp <= ramp_left_s:
-                    return on_ramp
-            return earliest_arrival_s(distance_m, speed, top, accel, step)
+            general = earliest_arrival_s(distance_m, speed, top, accel, step)
+            if ramp is None:
+                return general
+            return tighter(
+                general,
+                earliest_arrival_s(distance_m, ramp_speed, ramp.speed_ms, ramp.accel_ms2, step),
+            )
 
         def earliest_braking(distance_m, target_ms, decel_ms2):  # of earliest_braking_s
-            if ramp is not None:
-                on_ramp = earliest_braking_s(
-                    distance_m, ramp_speed, target_ms, ramp_top, ramp_accel, decel_ms2, step
-                )
-                if on_ramp <= ramp_left_s:
-                    return on_ramp
-            return earliest_braking_s(distance_m, speed, target_ms, top, accel, decel_ms2, step)
+            general = earliest_braking_s(distance_m, speed, target_ms, top, accel, decel_ms2, step)
+            if ramp is None:
+                return general
+            on_ramp = earliest_braking_s(
+                distance_m, ramp_speed, target_ms, ramp.speed_ms, ramp.accel_ms2, decel_ms2, step
+            )
+            return tighter(general, on_ramp)
 
         def within(distance_m, zone_m):
             """When [s from now] to visit for a point ``distance_m`` ahead that the vehicle must
@@ -742,6 +750,10 @@ class HumpController:
                     (earliest, within, earliest_braking),
                 ),
             )
+            if ramp is not None and vehicle.ramp is not ramp:
+                # A new speed order replaced the ramp this visit's times were bounded by (a
+                # hold above the ramp's speed may accelerate faster): look again next step.
+                next_visit = now + step
         if not vehicle.pairs and vehicle.mode == _FREE:
             del self._vehicles[vehicle_id]
             return
@@ -906,7 +918,7 @@ class HumpController:
         if pair.desired_ms > speed + accel * self._step_s:
             duration = (pair.desired_ms - speed) / accel
             self.sumo.vehicle.slowDown(vehicle_id, pair.desired_ms, duration)
-            vehicle.ramp = (now + duration, pair.desired_ms, accel)
+            vehicle.ramp = _Ramp(now + duration, pair.desired_ms, accel)
         else:
             self.sumo.vehicle.setSpeed(vehicle_id, -1.0)
 

@@ -37,7 +37,13 @@ from . import network_outputs, routing
 from . import scenario as scenario_files
 from .checks import check_before_sumo, utf8_file
 from .controller import CrossingTrace
-from .simulate import SimulationRecord, own_option_names, run_simulation, sumo_command
+from .simulate import (
+    SimulationRecord,
+    own_option_names,
+    process_cpu_s,
+    run_simulation,
+    sumo_command,
+)
 
 PERCENTILE_85 = 85.0
 
@@ -275,11 +281,11 @@ def _simulate_and_evaluate(
         ),
     }
     bar.set_description(f"{scenario.name}: ride evaluation")
-    evaluation_start_s = time.process_time()
+    evaluation_start_s = process_cpu_s()
     crossings = evaluate_crossings(
         records["humps"].traces, humps, scenario, vehicle_model, motion=records["humps"].motion
     )
-    evaluation_s = time.process_time() - evaluation_start_s
+    evaluation_s = process_cpu_s() - evaluation_start_s
     baseline = crossing_speeds(
         records["baseline"].traces, humps, records["baseline"].motion
     ).rename(columns={"crossing_speed_mean_kmh": "baseline_speed_kmh"})
@@ -402,13 +408,14 @@ class _ProgressLines:
 def _cpu_breakdown(records, cached, evaluation_s, evaluation_start_s):
     """Where the run's CPU time [s] went: each simulation and its controller (the baseline's
     none when it came from the cache), the ride evaluation, what followed it (tables, files,
-    plots), and the process so far (its start-up, imports and reading the inputs included)."""
+    plots), and the process so far (its start-up, imports and reading the inputs included, and
+    TraCI's SUMO processes)."""
     spent = {}
     for label, record in records.items():
         simulated = not (label == "baseline" and cached)
         spent[f"{label}_simulation"] = record.cpu_s if simulated else None
         spent[f"{label}_controller"] = record.controller_cpu_s if simulated else None
-    now_s = time.process_time()
+    now_s = process_cpu_s()
     return spent | {
         "ride_evaluation": evaluation_s,
         "tables_and_files": now_s - evaluation_start_s - evaluation_s,

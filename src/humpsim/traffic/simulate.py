@@ -45,8 +45,8 @@ class SimulationRecord:
     how SUMO moved the vehicles between steps (``motion``: "euler" or "ballistic",
     :func:`sumo_motion`): the ride evaluation reconstructs the traces' paths so
     (:func:`humpsim.ride.speed_traces`); the CPU time [s] the simulation took (``cpu_s``: SUMO's
-    start, steps and close with the controller) and of that the controller's
-    (``controller_cpu_s``)."""
+    start, steps and close with the controller, TraCI's SUMO process included) and of that the
+    controller's (``controller_cpu_s``)."""
 
     traces: list[CrossingTrace]
     counts: CaptureCounts
@@ -261,7 +261,7 @@ def run_simulation(
     end needs ``last_departure_s`` (:func:`run_window`). SUMO's noise output covers
     ``noise_edges`` (:func:`.network_outputs.noise_edges`)."""
     out_dir = Path(out_dir).resolve()  # the output prefix climbs to it from the root
-    start_cpu_s, controller_cpu_s = time.process_time(), 0.0
+    start_cpu_s, controller_cpu_s = process_cpu_s(), 0.0
     sumo = importlib.import_module("traci" if use_traci else "libsumo")
     refused = (sumo.TraCIException, sumo.FatalTraCIError)
     command = sumo_command(scenario, routes, out_dir, prefix, noise_edges=noise_edges)
@@ -328,9 +328,16 @@ def run_simulation(
         run_outputs(out_dir, prefix),
         dict(sorted(controller.no_ride_model.items())),
         meandata_paths(out_dir, prefix)[1],
-        time.process_time() - start_cpu_s,
+        process_cpu_s() - start_cpu_s,
         controller_cpu_s,
     )
+
+
+def process_cpu_s() -> float:
+    """CPU seconds [s] of this process and of its ended children: TraCI's SUMO is one, waited
+    for when the simulation closes."""
+    spent = os.times()
+    return spent.user + spent.system + spent.children_user + spent.children_system
 
 
 def run_outputs(out_dir: Path, prefix: str) -> tuple[Path, ...]:
