@@ -37,22 +37,27 @@ def test_earliest_arrival_never_later_than_any_allowed_motion():
     assert math.isfinite(bound)
 
 
-def _first_step_at_s(distance, speed, top, accel, step):
+def _first_step_s(speed, top, accel, step, reached):
     """The time of the first step at which the fastest motion SUMO allows (its Euler update:
-    full acceleration up to the top speed, each step moved at its new speed) has covered
-    ``distance``, by stepping it."""
+    full acceleration up to the top speed, each step moved at its new speed) has
+    ``reached(x, v)`` (covered distance x [m], speed v [m/s]), by stepping it."""
     t, x, v = 0.0, 0.0, speed
-    while x < distance:
+    while not reached(x, v):
         v = min(v + accel * step, top)
         x += v * step
         t += step
     return t
 
 
+def _first_step_at_s(distance, speed, top, accel, step):
+    """The first step at which the fastest motion has covered ``distance``."""
+    return _first_step_s(speed, top, accel, step, lambda x, v: x >= distance)
+
+
 @pytest.mark.parametrize(
     "distance, speed, top, step",
     [
-        (40.0, 0.0, 16.9, 1.0),  # from rest, 40 m short of a hump, at 1 s: 4 steps
+        (40.0, 0.0, 16.9, 1.0),  # from rest, 40 m short of a hump, at 1 s: 6 steps
         (40.0, 0.0, 16.9, 0.1),
         (300.0, 2.0, 14.0, 1.0),  # reaches the top speed first, then cruises
         (100.0, 13.0, 13.0, 1.0),  # cruising at the top speed
@@ -78,15 +83,12 @@ def test_continuous_bound_is_late_for_euler_steps():
 
 
 def _first_braking_step_s(distance, speed, target, top, accel, decel, step):
-    """The time of the first step at which the fastest motion SUMO allows (its Euler update:
-    full acceleration up to the top speed, each step moved at its new speed) meets the braking
-    condition, by stepping it."""
-    t, x, v = 0.0, 0.0, speed
-    while (distance - x) - v * step > (v**2 - target**2) / (2 * decel):
-        v = min(v + accel * step, top)
-        x += v * step
-        t += step
-    return t
+    """The first step at which the fastest motion meets the braking condition."""
+
+    def braking(x, v):
+        return (distance - x) - v * step <= (v**2 - target**2) / (2 * decel)
+
+    return _first_step_s(speed, top, accel, step, braking)
 
 
 @pytest.mark.parametrize(

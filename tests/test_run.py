@@ -409,10 +409,13 @@ def test_a_run_without_plots_loads_no_library_it_does_not_use(tmp_path):
 
 
 def test_users_own_sumocfg(tmp_path):
-    """A scenario may point at any existing .sumocfg plus a hump file."""
+    """A scenario may point at any existing .sumocfg plus a hump file. One that names no step
+    runs at SUMO's default 1 s, as ``sumo -c`` runs it (the user's scenario was made for it);
+    only a scenario without a sumocfg gets 0.1 s."""
     from humpsim.traffic import scenario as scenario_files
 
     generated = write_scenario(tmp_path, name="gen", duration_s=200)
+    assert scenario_files.load_scenario(generated).step_length_s == pytest.approx(0.1)
     demand = scenario_files.write_demand(
         scenario_files.load_scenario(generated), tmp_path / "own.rou.xml"
     )
@@ -432,7 +435,10 @@ file = "gen.humps.add.xml"
 [corridor]
 edges = ["E0", "E1", "E2", "E3"]
 """)
+    assert scenario_files.load_scenario(tmp_path / "own.toml").step_length_s == 1.0
     result = run_scenario(tmp_path / "own.toml", tmp_path / "out", progress=False)
+    assert "--step-length 1 " in result.metadata["sumo_command"]
+    assert result.metadata["resolved"]["step_length_s"] == 1.0
     assert len(result.crossings) > 20
     crossings = result.crossings
     assert (crossings.crossing_speed_mean_kmh < crossings.baseline_speed_kmh).mean() > 0.8

@@ -204,32 +204,6 @@ file = "none.add.xml"
         scenario_files.load_scenario(tmp_path / "own.toml")
 
 
-def test_sumocfg_without_a_step_runs_at_sumos_default(tmp_path):
-    """A sumocfg that names no step runs at SUMO's default 1 s, as ``sumo -c`` runs it (the
-    user's scenario was made for it); only a scenario without a sumocfg gets 0.1 s."""
-    generated = write_scenario(tmp_path, name="gen", duration_s=300)
-    assert scenario_files.load_scenario(generated).step_length_s == pytest.approx(0.1)
-    demand = scenario_files.write_demand(
-        scenario_files.load_scenario(generated), tmp_path / "own.rou.xml"
-    )
-    (tmp_path / "own.sumocfg").write_text(f"""<configuration>
-    <input>
-        <net-file value="{CORRIDOR}"/>
-        <route-files value="{demand.name}"/>
-    </input>
-</configuration>
-""")
-    (tmp_path / "own.toml").write_text(
-        '[sumo]\nsumocfg = "own.sumocfg"\n[humps]\nfile = "gen.humps.add.xml"\n'
-    )
-    loaded = scenario_files.load_scenario(tmp_path / "own.toml")
-    assert loaded.step_length_s == 1.0
-    result = run_scenario(tmp_path / "own.toml", tmp_path / "out", progress=False, plots=False)
-    assert "--step-length 1 " in result.metadata["sumo_command"]
-    assert result.metadata["resolved"]["step_length_s"] == 1.0
-    assert len(result.crossings) > 10
-
-
 # --- the same drivers at 1 s and at 0.1 s ----------------------------------------------------
 
 
@@ -330,18 +304,25 @@ def test_hump_shorter_than_one_steps_travel_is_crossed_and_evaluated(tmp_path):
     assert np.allclose(free.rated_peak_accel_g, expected["rated_peak_accel_g"], rtol=1e-6)
 
 
+def cars_from_rest(tmp_path, depart_pos_m):
+    """A route file of 12 cars ``rest0``..``rest11``, one every 10 s, departing from rest at
+    ``depart_pos_m`` on E0 and driving the eastbound chain."""
+    routes = tmp_path / "from_rest.rou.xml"
+    cars = "".join(
+        f'<vehicle id="rest{i}" depart="{10 * i}" departPos="{depart_pos_m}" departSpeed="0">'
+        '<route edges="E0 E1 E2 E3"/></vehicle>'
+        for i in range(12)
+    )
+    routes.write_text(f"<routes>{cars}</routes>")
+    return routes
+
+
 def test_vehicles_starting_from_rest_close_to_a_hump_are_captured_at_1_s(tmp_path):
     """Cars departing from rest 40 m short of the first hump, at a 1 s step: first seen slow,
     they reach 13 m/s before it, so the step they pass its leading edge covers far more than
     the step they were first seen at; each is still visited before the hump, in both runs,
     and every hump on the route is crossed once by every car that has left it."""
-    routes = tmp_path / "from_rest.rou.xml"
-    cars = "".join(
-        f'<vehicle id="rest{i}" depart="{10 * i}" departPos="80" departSpeed="0">'
-        '<route edges="E0 E1 E2 E3"/></vehicle>'
-        for i in range(12)
-    )
-    routes.write_text(f"<routes>{cars}</routes>")
+    routes = cars_from_rest(tmp_path, depart_pos_m=80)
     path = write_scenario(tmp_path, duration_s=300, vehicles_per_hour=60, routes=routes.name)
     with_top_level(path, "step_length_s = 1.0")
     result = run_scenario(path, tmp_path / "out", progress=False, plots=False)
@@ -371,13 +352,7 @@ def test_vehicles_faster_than_the_network_allows_are_counted_not_a_crash(tmp_pat
         '<additional><variableSpeedSign id="vss" lanes="E0_0">'
         '<step time="0" speed="40"/></variableSpeedSign></additional>'
     )
-    routes = tmp_path / "from_rest.rou.xml"
-    cars = "".join(
-        f'<vehicle id="rest{i}" depart="{10 * i}" departPos="0" departSpeed="0">'
-        '<route edges="E0 E1 E2 E3"/></vehicle>'
-        for i in range(12)
-    )
-    routes.write_text(f"<routes>{cars}</routes>")
+    routes = cars_from_rest(tmp_path, depart_pos_m=0)
     path = write_scenario(tmp_path, duration_s=300, vehicles_per_hour=1, routes=routes.name)
     text = path.read_text().replace("[sumo]\n", '[sumo]\nadditional_files = ["vss.add.xml"]\n')
     path.write_text(text)
