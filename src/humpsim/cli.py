@@ -186,6 +186,24 @@ def add_model_argument(parser: argparse.ArgumentParser) -> None:
     )
 
 
+def add_driver_argument(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument(
+        "--driver",
+        metavar="FILE",
+        help="a driver-model file (`humpsim calibrate` writes driver.toml); replaces the "
+        "scenario's [driver] (default: the scenario's, else humpsim's default model)",
+    )
+
+
+def _driver_model(args):
+    """The model of ``--driver FILE``, or None."""
+    if args.driver is None:
+        return None
+    from .formats import load_driver_file
+
+    return load_driver_file(args.driver)
+
+
 def _vehicle_models(args):
     """The vehicle models of the ride classes ``args.vehicle`` of kind ``args.model``."""
     from .vehicles import get_vehicle
@@ -544,8 +562,15 @@ def cmd_run(args: argparse.Namespace) -> None:
         if args.no_baseline_cache
         else (args.baseline_cache or Path(args.out).parent / BASELINE_CACHE)
     )
+    scenario = args.scenario
+    if args.driver is not None:
+        import dataclasses
+
+        from .traffic.scenario import load_scenario
+
+        scenario = dataclasses.replace(load_scenario(scenario), driver=_driver_model(args))
     result = run_scenario(
-        args.scenario,
+        scenario,
         args.out,
         progress=not args.quiet,
         use_traci=args.traci,
@@ -622,6 +647,55 @@ def _print_network(network: dict) -> None:
     )
 
 
+def cmd_calibrate(args: argparse.Namespace) -> None:
+    from .calibrate import calibrate
+    from .calibrate.outputs import parameter_rows, survey_rows, to_json, write_outputs
+
+    out_dir = Path(args.out)
+    if out_dir.exists() and any(out_dir.iterdir()) and not args.overwrite:  # before the fit
+        raise ValueError(
+            f"{out_dir}: exists and is not empty (choose another --out or pass --overwrite)"
+        )
+    bar = None
+    if not (args.quiet or args.json):
+        from tqdm import tqdm
+
+        bar = tqdm(desc="bootstrap", unit="fit", leave=False)
+
+    def progress(done, total):
+        bar.total = total
+        bar.update(done - bar.n)
+
+    try:
+        result = calibrate(args.site, progress=progress if bar is not None else None)
+    finally:
+        if bar is not None:
+            bar.close()
+    written = write_outputs(result, out_dir, overwrite=args.overwrite)
+    if args.json:
+        _print_json(to_json(result) | {"out": str(written)})
+        return
+    import pandas as pd
+
+    print(f"{result.name}: driver model {result.base_model_name!r} calibrated")
+    _print_table(
+        pd.DataFrame(parameter_rows(result), columns=["parameter", "value", "interval", "status"])
+    )
+    print()
+    _print_table(
+        pd.DataFrame(
+            survey_rows(result),
+            columns=["survey", "where", "n", "observed V50/V85", "predicted V50/V85", "role"],
+        )
+    )
+    for warning in result.warnings:
+        print(f"warning: {warning}")
+    print(
+        f"wrote {written / 'driver.toml'} (use: --driver {written / 'driver.toml'}), "
+        f"{written / 'report.md'}"
+    )
+
+
 def cmd_study(args: argparse.Namespace) -> int:
     from .study.study import run_study
 
@@ -632,6 +706,7 @@ def cmd_study(args: argparse.Namespace) -> int:
         dask_address=args.dask,
         progress=not args.quiet,
         retry_failed=not args.keep_failed,
+        driver_file=args.driver,
     )
     report = outcome.out_dir / "report" / "report.html"
     kept = len(outcome.kept_failed)
@@ -685,6 +760,7 @@ def cmd_design(args: argparse.Namespace) -> None:
         length_m=args.length_m,
         vehicles=_vehicle_models(args),
         families=families,
+        driver_model=_driver_model(args),
     )
     steps = design.DISCRIMINATION_STEPS_KMH
     search = design.LENGTH_SEARCH_M if args.height_m is not None else design.HEIGHT_SEARCH_M
@@ -978,6 +1054,7 @@ def build_parser() -> argparse.ArgumentParser:
         help="simulate the baseline afresh and keep no copy",
     )
     add_model_argument(p)
+    add_driver_argument(p)
     p.add_argument("--json", action="store_true", help="JSON summary for machines")
     p.set_defaults(func=cmd_run)
 
@@ -997,7 +1074,21 @@ def build_parser() -> argparse.ArgumentParser:
         "--keep-failed", action="store_true", help="do not retry runs that failed before"
     )
     p.add_argument("--quiet", action="store_true", help="no progress bar")
+    add_driver_argument(p)
     p.set_defaults(func=cmd_study)
+
+    p = sub.add_parser(
+        "calibrate",
+        help="fit the driver model to your own spot-speed surveys (docs/calibration.md)",
+    )
+    p.add_argument("site", help="site file (.toml): streets, humps, surveys")
+    p.add_argument("--out", required=True, help="result directory (driver.toml, report.md)")
+    p.add_argument(
+        "--overwrite", action="store_true", help="replace an existing calibration directory"
+    )
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.add_argument("--json", action="store_true", help="JSON summary for machines")
+    p.set_defaults(func=cmd_calibrate)
 
     p = sub.add_parser("report", help="(re)write the comparison report of a study directory")
     p.add_argument("dir", help="study directory")
@@ -1042,6 +1133,7 @@ def build_parser() -> argparse.ArgumentParser:
         help="plateau of the flat-top families [m] (default 2.0)",
     )
     p.add_argument("--shape", help="offsets of the c2-spline family (default: its default shape)")
+    add_driver_argument(p)
     p.add_argument("--json", action="store_true", help="JSON for machines")
     p.set_defaults(func=cmd_design)
 

@@ -219,6 +219,14 @@ def _driver_fields():
     the default model (the drivers package stays the one authority on its parameters and
     checks them when the model is made)."""
     declared: dict = {
+        "file": (
+            File | None,
+            Field(
+                None,
+                description="a driver-model file (`humpsim calibrate` writes driver.toml); "
+                "the fields given here override its values",
+            ),
+        ),
         "model": (
             str | None,
             Field(
@@ -343,9 +351,56 @@ DriverTable = create_model(
 
 def _driver_model(table) -> DriverModel:
     """The driver model a table names, with its given overrides (ValueError from the drivers
-    package)."""
+    package); with ``file``, the file's model with the table's overrides on top."""
     given = table.model_dump(exclude_none=True)
-    return driver_model(given.pop("model", None), given)
+    path = given.pop("file", None)
+    name = given.pop("model", None)
+    if path is not None:
+        file_name, file_overrides = read_driver_file(path)
+        if name is not None and name != file_name:
+            raise ValueError(
+                f"model: {name!r} given beside file {path}, whose model is {file_name!r} "
+                "(give one of them)"
+            )
+        return driver_model(file_name, file_overrides | given)
+    return driver_model(name, given)
+
+
+class DriverFile(_Table):
+    """A driver-model file (``humpsim calibrate`` writes one: driver.toml)."""
+
+    driver: dict[str, Any] = _field(..., "the model and its parameters, as a [driver] table")
+    calibration: dict[str, Any] = _field({}, "how the parameters were found (shown only)")
+
+
+def read_driver_file(path: str | Path) -> tuple[str | None, dict]:
+    """(model name, parameter overrides) of the driver-model file at ``path``; ValueError
+    ``FILE: FIELD: problem`` when it is no such file."""
+    import tomllib
+
+    path = Path(path)
+    try:
+        raw = tomllib.loads(path.read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise ValueError(f"{path}: no such driver-model file") from None
+    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as error:
+        raise ValueError(f"{path}: not a TOML driver-model file: {error}") from None
+    declared = validate(DriverFile, raw, path)
+    if "file" in declared.driver:
+        raise ValueError(f"{path}: driver.file: a driver-model file cannot name another")
+    table = validate(DriverTable, declared.driver, path)
+    given = table.model_dump(exclude_none=True)
+    try:
+        driver_model(given.get("model"), {k: v for k, v in given.items() if k != "model"})
+    except ValueError as error:
+        raise ValueError(f"{path}: driver: {error}") from None
+    return given.pop("model", None), given
+
+
+def load_driver_file(path: str | Path) -> DriverModel:
+    """The driver model of the driver-model file at ``path`` (``--driver FILE``)."""
+    name, overrides = read_driver_file(path)
+    return driver_model(name, overrides)
 
 
 class ComfortTable(_Table):
@@ -588,8 +643,12 @@ class _DriverLevelBase(_Table):
     name: str | None = _field(None, "label (default: driver<number>)", min_length=1)
 
     def overrides(self) -> dict:
-        """The driver-model parameters this level sets."""
-        return self.model_dump(exclude_none=True, exclude={"name"})
+        """The driver-model parameters this level sets (a driver-model file as its absolute
+        path)."""
+        given = self.model_dump(exclude_none=True, exclude={"name"})
+        if "file" in given:
+            given["file"] = str(given["file"])
+        return given
 
 
 DriverLevel = create_model(

@@ -101,7 +101,7 @@ def seed_sequence(seeds: Sequence[int], count: int) -> list[int]:
     return list(seeds[:count]) + list(range(start, start + count - len(seeds)))
 
 
-def load_study(path: str | Path) -> Study:
+def load_study(path: str | Path, driver_file: str | Path | None = None) -> Study:
     """Read, validate and expand a study file into its runs.
 
     The study is validated whole before anything runs: the file against
@@ -119,6 +119,8 @@ def load_study(path: str | Path) -> Study:
     base_path = declared.base_scenario
     try:
         base_raw = scenario_files.read_toml(base_path)
+        if driver_file is not None:  # --driver FILE: the base scenario's [driver] replaced
+            base_raw["driver"] = {"file": str(Path(driver_file).resolve())}
         base = scenario_files.scenario_from_dict(base_raw, base_path)
     except ValueError as error:
         fail("base_scenario", str(error))
@@ -220,11 +222,12 @@ def load_study(path: str | Path) -> Study:
         )
         # The code is part of it too: results of other code (an edit, committed or not) are
         # never taken for this code's (humpsim.provenance).
+        driver_file = scenario_raw.get("driver", {}).get("file")
         config = {
             "base_scenario": str(base_path),
             "scenario": scenario_raw,
             "humps": humps,
-            "inputs_sha256": inputs,
+            "inputs_sha256": inputs | ({driver_file: _sha256(driver_file)} if driver_file else {}),
             "code_sha256": code,
         }
         factors = labels | {"demand": demand, "mix": mix, "driver": driver, "seed": seed}
@@ -265,8 +268,13 @@ def _run_scenario_raw(base_raw, base_path, duration, seed, scale, mix, driver_ov
         flow["vehicles_per_hour"] = flow["vehicles_per_hour"] * scale
         if mix is not None:
             flow["mix"] = dict(mix)
-    if driver_overrides:
-        raw["driver"] = raw.get("driver", {}) | driver_overrides
+    driver = raw.get("driver", {})
+    if "file" in driver:
+        driver["file"] = str((base_path.parent / driver["file"]).resolve())
+    if driver_overrides and "file" in driver_overrides:
+        raw["driver"] = dict(driver_overrides)  # a level's own driver-model file replaces the base's
+    elif driver_overrides:
+        raw["driver"] = driver | driver_overrides
     raw.pop("humps", None)  # each run gets its own hump file
     return raw
 
@@ -605,14 +613,16 @@ def run_study(
     dask_address: str | None = None,
     progress: bool = True,
     retry_failed: bool = True,
+    driver_file: str | Path | None = None,
 ) -> StudyOutcome:
     """Execute the study's runs not yet complete under ``out_dir``; write the report.
 
     With a replication rule the study runs in rounds: every configuration's ``min_runs``
     first seeds, then, after each round, the seeds each configuration still needs
     (:func:`humpsim.study.statistics.replication_plan`), until all have converged, reached
-    ``max_runs`` or cannot go on (a failed or stopped run)."""
-    study = load_study(study_path)
+    ``max_runs`` or cannot go on (a failed or stopped run). ``driver_file``: a driver-model
+    file replacing the base scenario's ``[driver]`` (``--driver``)."""
+    study = load_study(study_path, driver_file)
     out_dir = Path(out_dir)
     runs_dir = out_dir / "runs"
     runs_dir.mkdir(parents=True, exist_ok=True)

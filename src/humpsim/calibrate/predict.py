@@ -1,0 +1,163 @@
+"""The speed distribution a driver model predicts at a survey position.
+
+A population of drivers is simulated on the street as the controller drives them
+(:mod:`humpsim.traffic.controller`), in closed form per driver: driver i has a desired
+speed v0 = limit x f (f normal, SUMO's speedFactor, cut to [0.2, 2]), crosses hump k at
+v_k = min(v0, the model's crossing speed), re-accelerates at its rate a after a hump and
+brakes at its rate b, or harder within the model's anticipation distance D
+(:func:`humpsim.drivers.braking_rate_ms2`), before the next one. Its speed at a point x
+between humps k and k+1 is
+
+    min(v0, sqrt(v_k^2 + 2 a (x - e_k)), sqrt(v_(k+1)^2 + 2 b (s_(k+1) - x)))
+
+(e_k the trailing edge of hump k, s_(k+1) the leading edge of the next), on a hump its
+crossing speed, and with no humps v0. The predicted distribution adds the instrument's
+measurement error (normal): its cumulative distribution function is the simulated speeds'
+smoothed by that error, evaluated on a 0.05 km/h grid. The drivers are drawn once per fit
+(common random numbers), so the prediction is a smooth function of the parameters.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.special import ndtr
+
+from ..drivers import DriverModel, braking_rate_ms2
+from ..profiles import Profile
+from ..vehicles import get_vehicle
+from .surveys import Position
+
+GRID_STEP_KMH = 0.05
+GRID_TOP_KMH = 250.0
+_GRID = np.arange(0.0, GRID_TOP_KMH + GRID_STEP_KMH / 2, GRID_STEP_KMH)
+
+SPEED_FACTOR_BOUNDS = (0.2, 2.0)
+"""SUMO's default cut of a vType's speedFactor distribution (``normc(mean, sd, 0.2, 2)``)."""
+
+
+@dataclass(frozen=True)
+class Street:
+    """A surveyed street in one direction of travel: its limit [km/h] and its humps'
+    centres [m from the start] and profiles, in order."""
+
+    speed_limit_kmh: float
+    centres_m: tuple[float, ...]
+    profiles: tuple[Profile, ...]
+
+
+@dataclass(frozen=True)
+class CommonDraws:
+    """Standard normal and uniform variates of ``n`` drivers, drawn once per fit."""
+
+    speed_z: np.ndarray
+    seed: int
+
+    @classmethod
+    def make(cls, n: int, seed: int) -> CommonDraws:
+        return cls(np.random.default_rng([seed, 1]).standard_normal(n), seed)
+
+
+def desired_speeds_kmh(
+    speed_limit_kmh: float, speed_factor_mean: float, speed_factor_sd: float, z: np.ndarray
+) -> np.ndarray:
+    """Desired speeds [km/h]: the limit times SUMO's speedFactor, normal with mean and sd
+    [-] (``z`` standard normal variates), cut to :data:`SPEED_FACTOR_BOUNDS`."""
+    factor = np.clip(speed_factor_mean + speed_factor_sd * z, *SPEED_FACTOR_BOUNDS)
+    return speed_limit_kmh * factor
+
+
+def simulated_speeds_kmh(
+    model: DriverModel,
+    street: Street,
+    position: Position,
+    ride_class: str,
+    speed_factor: tuple[float, float],
+    draws: CommonDraws,
+    memo: dict | None = None,
+) -> np.ndarray:
+    """Each simulated driver's speed [km/h] at ``position`` of ``street``. ``memo`` (a dict
+    kept while ``model`` is unchanged) saves drawing the drivers and their crossing speeds
+    again for each survey of one likelihood evaluation."""
+    v0 = desired_speeds_kmh(street.speed_limit_kmh, *speed_factor, draws.speed_z)
+    if position.kind == "free":
+        return v0
+    memo = {} if memo is None else memo
+    if ("drivers", ride_class) not in memo:
+        rng = np.random.default_rng([draws.seed, 2])
+        memo["drivers", ride_class] = model.draw(rng, len(v0), ride_class)
+    drivers = memo["drivers", ride_class]
+    vehicle = get_vehicle(ride_class)
+
+    def crossing(k):
+        key = ("crossing", ride_class, id(street.profiles[k]))
+        if key not in memo:
+            memo[key] = model.crossing_speed_kmh(street.profiles[k], vehicle, drivers)
+        return np.minimum(v0, memo[key])
+
+    if position.kind == "hump":
+        return crossing(position.index)
+    x = position.distance_m
+    half = [p.length_m / 2 for p in street.profiles]
+    on = [k for k, c in enumerate(street.centres_m) if abs(x - c) <= half[k]]
+    if on:
+        return crossing(on[0])
+    speed = v0 / 3.6
+    before = [k for k, c in enumerate(street.centres_m) if c < x]
+    after = [k for k, c in enumerate(street.centres_m) if c > x]
+    if before:
+        k = before[-1]
+        gone_m = x - (street.centres_m[k] + half[k])
+        speed = np.minimum(
+            speed, np.sqrt((crossing(k) / 3.6) ** 2 + 2 * drivers.accel_ms2 * gone_m)
+        )
+    if after:
+        k = after[0]
+        ahead_m = street.centres_m[k] - half[k] - x
+        v_next = crossing(k)
+        anticipation = model.anticipation_m if model.anticipation_m is not None else np.inf
+        rate = braking_rate_ms2(v0, v_next, drivers.decel_ms2, anticipation)
+        speed = np.minimum(speed, np.sqrt((v_next / 3.6) ** 2 + 2 * rate * ahead_m))
+    return speed * 3.6
+
+
+def smoothed_cdf(speeds_kmh: np.ndarray, error_kmh: float) -> np.ndarray:
+    """The cumulative distribution [-] on the grid (0 to 250 km/h, 0.05 km/h) of
+    ``speeds_kmh`` plus a normal measurement error of sd ``error_kmh`` [km/h]: the speeds
+    linearly binned onto the grid (continuous in the speeds), convolved with the error's
+    density, summed."""
+    position = np.clip(speeds_kmh / GRID_STEP_KMH, 0, len(_GRID) - 1.000001)
+    index = position.astype(int)
+    upper = position - index
+    mass = np.bincount(index, 1 - upper, len(_GRID)) + np.bincount(index + 1, upper, len(_GRID))
+    mass /= len(speeds_kmh)
+    half_width = int(np.ceil(5 * error_kmh / GRID_STEP_KMH))
+    offsets = np.arange(-half_width, half_width + 1) * GRID_STEP_KMH
+    kernel = np.diff(
+        ndtr(np.append(offsets - GRID_STEP_KMH / 2, offsets[-1] + GRID_STEP_KMH / 2) / error_kmh)
+    )
+    density = np.convolve(mass, kernel / kernel.sum(), mode="same")
+    return np.clip(np.cumsum(density), 0.0, 1.0)
+
+
+def cdf_at(cdf: np.ndarray, speeds_kmh) -> np.ndarray:
+    """The grid's cumulative distribution interpolated at ``speeds_kmh`` [km/h]."""
+    return np.interp(speeds_kmh, _GRID, cdf)
+
+
+def quantile_kmh(cdf: np.ndarray, share, truncation_kmh: float = 0.0) -> np.ndarray:
+    """Speed [km/h] below which ``share`` [-] of the distribution lies, among speeds above
+    ``truncation_kmh`` (a survey's filter)."""
+    base = float(cdf_at(cdf, truncation_kmh))
+    conditional = (cdf - base) / max(1.0 - base, 1e-12)
+    increasing = np.maximum.accumulate(conditional + np.arange(len(cdf)) * 1e-15)
+    return np.interp(share, increasing, _GRID)
+
+
+def mean_kmh(cdf: np.ndarray, truncation_kmh: float = 0.0) -> float:
+    """Mean speed [km/h] of the distribution above ``truncation_kmh``."""
+    density = np.diff(cdf, prepend=0.0)
+    above = _GRID > truncation_kmh
+    total = density[above].sum()
+    return float((density[above] * _GRID[above]).sum() / max(total, 1e-12))
