@@ -10,7 +10,8 @@ between humps k and k+1 is
 
     min(v0, sqrt(v_k^2 + 2 a (x - e_k)), sqrt(v_(k+1)^2 + 2 b (s_(k+1) - x)))
 
-(e_k the trailing edge of hump k, s_(k+1) the leading edge of the next), on a hump its
+(e_k where the front is when the rear clears hump k: its trailing edge plus the vehicle's
+length; s_(k+1) the leading edge of the next), on a hump its
 crossing speed, and with no humps v0. The predicted distribution adds the instrument's
 measurement error (normal): its cumulative distribution function is the simulated speeds'
 smoothed by that error, evaluated on a 0.05 km/h grid. The drivers are drawn once per fit
@@ -32,6 +33,20 @@ from .surveys import Position
 GRID_STEP_KMH = 0.05
 GRID_TOP_KMH = 250.0
 _GRID = np.arange(0.0, GRID_TOP_KMH + GRID_STEP_KMH / 2, GRID_STEP_KMH)
+
+VEHICLE_LENGTH_M = {
+    "passenger": 5.0,
+    "suv": 5.0,
+    "van": 6.5,
+    "bus": 12.0,
+    "heavy-truck": 7.1,
+    "fire-engine": 6.5,
+    "motorcycle": 2.2,
+    "golden-car": 5.0,
+}
+"""Vehicle length [m] per ride class: SUMO's default vType lengths of the vClasses mapped to
+them (passenger, delivery, bus, truck, emergency, motorcycle). A driver re-accelerates once
+its rear has cleared a hump, with its front (where a survey reads it) this far beyond."""
 
 SPEED_FACTOR_BOUNDS = (0.2, 2.0)
 """SUMO's default cut of a vType's speedFactor distribution (``normc(mean, sd, 0.2, 2)``)."""
@@ -108,7 +123,7 @@ def simulated_speeds_kmh(
     after = [k for k, c in enumerate(street.centres_m) if c > x]
     if before:
         k = before[-1]
-        gone_m = x - (street.centres_m[k] + half[k])
+        gone_m = np.maximum(x - (street.centres_m[k] + half[k]) - VEHICLE_LENGTH_M[ride_class], 0)
         speed = np.minimum(
             speed, np.sqrt((crossing(k) / 3.6) ** 2 + 2 * drivers.accel_ms2 * gone_m)
         )

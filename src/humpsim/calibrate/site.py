@@ -140,6 +140,11 @@ class SurveyTable(_Table):
     direction: str | None = _field(
         None, "keep only the file's rows with this value in its direction column"
     )
+    where: dict[str, str] = _field(
+        {},
+        "keep only the file's rows whose columns have these values (e.g. a run's "
+        'spot_speeds_midway.csv: { run = "humps", after_hump = "h3" })',
+    )
     file: File | None = _field(
         None, "per-vehicle records (speed_kmh, ...) or binned counts (speed_low_kmh, ...)"
     )

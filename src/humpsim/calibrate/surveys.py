@@ -178,10 +178,13 @@ def _read_csv(path: Path) -> pd.DataFrame:
     return frame
 
 
-def _numbers(path, frame, column) -> np.ndarray:
-    """The column as floats; ValueError naming the first row that is not a finite number."""
+def _numbers(path, frame, column, blank=None) -> np.ndarray:
+    """The column as floats; ValueError naming the first row that is not a finite number
+    (a blank cell is ``blank`` when that is given)."""
     values = pd.to_numeric(frame[column], errors="coerce").to_numpy(dtype=float)
-    bad = ~np.isfinite(values)
+    if blank is not None:
+        values = np.where(frame[column].isna().to_numpy(), blank, values)
+    bad = ~np.isfinite(values) & ~(frame[column].isna().to_numpy() & (blank is not None))
     if bad.any():
         row = int(np.flatnonzero(bad)[0])
         raise ValueError(
@@ -207,21 +210,24 @@ def _classes(path, frame, survey) -> np.ndarray:
     return raw.to_numpy(dtype=object)
 
 
-def _direction_rows(path, frame, survey) -> np.ndarray:
-    if survey.direction is None:
-        return np.ones(len(frame), dtype=bool)
-    if "direction" not in frame.columns:
-        raise ValueError(
-            f"{path}: direction: no direction column for direction = {survey.direction!r}"
-        )
-    return frame["direction"].astype(str).str.strip().to_numpy() == survey.direction
+def _selected_rows(path, frame, survey) -> np.ndarray:
+    """The rows of the survey's direction and ``where`` values."""
+    wanted = dict(survey.where) | (
+        {"direction": survey.direction} if survey.direction is not None else {}
+    )
+    keep = np.ones(len(frame), dtype=bool)
+    for column, value in wanted.items():
+        if column not in frame.columns:
+            raise ValueError(f"{path}: {column}: no such column (to keep rows of {value!r})")
+        keep &= frame[column].astype(str).str.strip().to_numpy() == value
+    return keep
 
 
 def _headways_s(path, frame, direction) -> np.ndarray | None:
     """Headway [s] of each row to the previous vehicle in its direction, from a headway_s
     column or passing times (seconds, or date-times); None when neither is given."""
-    if "headway_s" in frame.columns:
-        return _numbers(path, frame, "headway_s")
+    if "headway_s" in frame.columns:  # blank: no vehicle ahead seen, a free-flowing one
+        return _numbers(path, frame, "headway_s", blank=np.inf)
     if "time" not in frame.columns:
         return None
     seconds = pd.to_numeric(frame["time"], errors="coerce")
@@ -245,11 +251,14 @@ def _per_vehicle(path, frame, survey, filters, base) -> list[SurveyData]:
     if (speeds < 0).any():
         row = int(np.flatnonzero(speeds < 0)[0])
         raise ValueError(f"{path}: speed_kmh: row {row + 2} is negative: {speeds[row]:g}")
-    keep = _direction_rows(path, frame, survey)
+    selected = _selected_rows(path, frame, survey)
+    counts = {"read": len(frame), "direction": int((~selected).sum())}
+    # headways between the vehicles of the selected rows only (one direction, one position)
+    frame, speeds = frame[selected].reset_index(drop=True), speeds[selected]
+    keep = np.ones(len(frame), dtype=bool)
     direction = frame["direction"].astype(str).to_numpy() if "direction" in frame else None
     headways = _headways_s(path, frame, direction if direction is not None else 0)
     classes = _classes(path, frame, survey)
-    counts = {"read": len(frame), "direction": int((~keep).sum())}
     notes = []
     if headways is None:
         notes.append("no headway_s or time column: no free-flow (headway) filter")
@@ -266,7 +275,7 @@ def _per_vehicle(path, frame, survey, filters, base) -> list[SurveyData]:
     dropped = ", ".join(
         f"{counts[k]} {what}"
         for k, what in (
-            ("direction", "of other directions"),
+            ("direction", "of other directions or rows"),
             ("headway", f"with headways of {filters.min_headway_s:g} s or less"),
             ("slow", f"at {filters.min_speed_kmh:g} km/h or less"),
             ("class", "of unmapped classes"),
@@ -320,7 +329,7 @@ def _binned(path, frame, survey, filters, base) -> list[SurveyData]:
             f"{path}: speed_high_kmh: row {row + 2}: bin {low[row]:g}-{high[row]:g} km/h is "
             "empty or negative"
         )
-    keep = _direction_rows(path, frame, survey)
+    keep = _selected_rows(path, frame, survey)
     classes = _classes(path, frame, survey)
     table = pd.DataFrame({"low": low, "high": high, "count": count, "cls": classes})[keep]
     table = table[table.cls != ""]

@@ -313,6 +313,8 @@ def _simulate_and_evaluate(
     for name, table in (("by_hump", by_hump), ("by_class", by_class), ("by_design", by_design)):
         write_csv(table, work / f"summary_{name}.csv")
     write_csv(corridor["profile"], work / "speed_along_corridor.csv")
+    if corridor["hump_distances_m"]:  # a spot-speed survey midway between humps, per vehicle
+        write_csv(corridor["spot_midway"], work / "spot_speeds_midway.csv")
     if plots:
         from .plots import write_run_plots
 
@@ -628,7 +630,9 @@ def corridor_tables(
     records: dict[str, SimulationRecord],
 ) -> dict:
     """Speed along the corridor (percentile bands per 10 m, with and without humps), speeds
-    midway between consecutive humps, and per-vehicle corridor travel times and delays."""
+    midway between consecutive humps (summaries, and per vehicle: a simulated spot-speed
+    survey as ``humpsim calibrate`` reads one), and per-vehicle corridor travel times and
+    delays."""
     edges = list(scenario.corridor_edges)
     empty = {
         "profile": pd.DataFrame(
@@ -636,6 +640,9 @@ def corridor_tables(
         ),
         "midway": pd.DataFrame(
             columns=["run", "after_hump", "distance_m", "mean_kmh", "p85_kmh", "count"]
+        ),
+        "spot_midway": pd.DataFrame(
+            columns=["run", "after_hump", "distance_m", "vehicle_id", "time_s", "speed_kmh"]
         ),
         "travel": pd.DataFrame(
             columns=[
@@ -660,7 +667,7 @@ def corridor_tables(
     }
     ordered = sorted(hump_at.items(), key=lambda item: item[1])
     midpoints = [(a, (xa + xb) / 2) for (a, xa), (_, xb) in zip(ordered, ordered[1:])]
-    profiles, midway, durations = [], [], {}
+    profiles, midway, spot, durations = [], [], [], {}
     for label, record in records.items():
         fcd = _read_fcd(record.fcd, starts)
         if fcd.empty:
@@ -682,7 +689,19 @@ def corridor_tables(
         )
         tracks = _tracks(fcd)
         for hump_id, distance in midpoints:
-            at = _speeds_at(tracks, distance)
+            ids, times, at = _speeds_at(tracks, distance)
+            spot.append(
+                pd.DataFrame(
+                    {
+                        "run": label,
+                        "after_hump": hump_id,
+                        "distance_m": distance,
+                        "vehicle_id": ids,
+                        "time_s": times,
+                        "speed_kmh": at,
+                    }
+                )
+            )
             if len(at):
                 midway.append(
                     {
@@ -717,6 +736,7 @@ def corridor_tables(
     return {
         "profile": pd.concat(profiles, ignore_index=True) if profiles else empty["profile"],
         "midway": pd.DataFrame(midway, columns=empty["midway"].columns),
+        "spot_midway": pd.concat(spot, ignore_index=True) if spot else empty["spot_midway"],
         "travel": travel,
         "hump_distances_m": hump_at,
     }
@@ -763,13 +783,15 @@ def _tracks(fcd):
 
 
 def _speeds_at(tracks, distance_m):
-    """Each vehicle's speed [km/h] where it passed ``distance_m``, interpolated in position
-    (``tracks``: :func:`_tracks`)."""
-    speeds = []
-    for _, _, d, speed_kmh in tracks:
-        if d.size > 1 and d[0] <= distance_m <= d[-1] and np.all(np.diff(d) >= 0):
-            speeds.append(np.interp(distance_m, d, speed_kmh))
-    return np.asarray(speeds)
+    """(vehicle ids, times [s], speeds [km/h]) of the vehicles that passed ``distance_m``,
+    interpolated in position (``tracks``: :func:`_tracks`): a spot-speed survey there."""
+    rows = [
+        (vehicle_id, np.interp(distance_m, d, t), np.interp(distance_m, d, speed_kmh))
+        for vehicle_id, t, d, speed_kmh in tracks
+        if d.size > 1 and d[0] <= distance_m <= d[-1] and np.all(np.diff(d) >= 0)
+    ]
+    ids, times, speeds = zip(*rows) if rows else ((), (), ())
+    return list(ids), np.asarray(times, dtype=float), np.asarray(speeds, dtype=float)
 
 
 def _corridor_times(tracks, corridor_length_m, margin_m=30.0):
