@@ -23,7 +23,15 @@ import numpy as np
 from ..drivers import DriverModel, driver_model
 from ..profiles import make_profile
 from . import predict
-from .fit import DEFAULT_SPEED_FACTOR, Fit, Problem, SiteGeometry, fit_once, identifiable
+from .fit import (
+    DEFAULT_SPEED_FACTOR,
+    Fit,
+    Problem,
+    SiteGeometry,
+    fit_in_traffic,
+    fit_once,
+    identifiable,
+)
 from .predict import CommonDraws, Street
 from .site import SiteFile, load_site_file
 from .surveys import Position, SurveyData, ite_sample_size, read_survey
@@ -80,7 +88,7 @@ def calibrate(site_path: str | Path, progress=None) -> Calibration:
     site_path = Path(site_path)
     spec = load_site_file(site_path)
     problem, notes = build_problem(spec, site_path)
-    estimate = fit_once(problem, problem.surveys)
+    estimate = fit_in_traffic(problem)
     rng = np.random.default_rng([spec.fit.seed, 3])
     samples = []
     for b in range(spec.fit.bootstrap):
@@ -125,7 +133,7 @@ def build_problem(spec: SiteFile, site_path: Path) -> tuple[Problem, list[str]]:
             except ValueError as error:
                 raise ValueError(f"{site_path}: site[{i}].survey[{j}]: {error}") from None
     free, warnings = identifiable(surveys, sites, spec.fit.free)
-    for name, site in sites.items():
+    for name in sites:
         before = [s for s in surveys if s.site == name and s.period == "before"]
         if not before:
             warnings.append(
@@ -156,20 +164,22 @@ def build_problem(spec: SiteFile, site_path: Path) -> tuple[Problem, list[str]]:
 def _position(survey, site, ordered_names) -> Position:
     """A survey's :class:`Position` in its direction of travel."""
     backward = survey.travel == "backward"
-    if survey.period == "before":
-        return Position("free", backward=backward)
     centre = dict(zip(site.hump_names(), (h.position_m for h in site.hump)))
+    if survey.at_hump is not None:
+        forward_m = centre[survey.at_hump]
+    elif survey.midway is not None:
+        forward_m = (centre[survey.midway[0]] + centre[survey.midway[1]]) / 2
+    else:
+        forward_m = survey.position_m
+    distance = float(site.length_m - forward_m if backward else forward_m)
+    if survey.period == "before":
+        return Position("free", distance_m=distance, backward=backward)
     if survey.at_hump is not None:
         index = ordered_names.index(survey.at_hump)
         if backward:
             index = len(ordered_names) - 1 - index
-        return Position("hump", index=index, backward=backward)
-    if survey.midway is not None:
-        forward_m = (centre[survey.midway[0]] + centre[survey.midway[1]]) / 2
-    else:
-        forward_m = survey.position_m
-    distance = site.length_m - forward_m if backward else forward_m
-    return Position("point", distance_m=float(distance), backward=backward)
+        return Position("hump", index=index, distance_m=distance, backward=backward)
+    return Position("point", distance_m=distance, backward=backward)
 
 
 def _percentile_interval(values, confidence):

@@ -88,6 +88,8 @@ class Problem:
     draws: CommonDraws
     free: list[str]
     warnings: list[str] = field(default_factory=list)
+    corrections: dict[str, tuple[np.ndarray, np.ndarray]] = field(default_factory=dict)
+    """Per survey label: the traffic correction (:func:`update_traffic_corrections`)."""
 
     def street(self, survey: SurveyData) -> Street:
         """The street as the survey's vehicles drive it."""
@@ -107,21 +109,69 @@ class Fit:
 # --- the likelihood ----------------------------------------------------------------------------
 
 
+def _street_and_distance(problem: Problem, survey: SurveyData) -> tuple[Street, float]:
+    """The street as the survey's vehicles drive it (without humps before they were built)
+    and the survey's distance [m] along it."""
+    street = problem.street(survey)
+    position = survey.position
+    if position.kind == "free":
+        return Street(street.speed_limit_kmh, (), ()), position.distance_m
+    return street, position.distance_m
+
+
 def predicted_cdf(
     problem: Problem, model: DriverModel, survey: SurveyData, factor, memo: dict | None = None
 ) -> np.ndarray:
     """The distribution of speeds [cumulative, on :mod:`.predict`'s grid] ``model`` predicts
-    for ``survey`` with its site's speedFactor ``factor`` (mean, sd)."""
+    for ``survey`` with its site's speedFactor ``factor`` (mean, sd): each simulated driver's
+    speed there on its own (:func:`.predict.simulated_speeds_kmh`), times its traffic
+    correction (:func:`update_traffic_corrections`), of the drivers the survey's headway
+    filter keeps."""
+    street, _ = _street_and_distance(problem, survey)
     speeds = predict.simulated_speeds_kmh(
-        model,
-        problem.street(survey),
-        survey.position,
-        survey.ride_class,
-        factor,
-        problem.draws,
-        memo,
+        model, street, survey.position, survey.ride_class, factor, problem.draws, memo
     )
+    correction = problem.corrections.get(survey.label)
+    if correction is not None:
+        ratio, kept = correction
+        speeds = (speeds * ratio)[kept]
     return predict.smoothed_cdf(speeds, problem.error_kmh)
+
+
+def update_traffic_corrections(problem: Problem, estimate: Fit) -> None:
+    """Each survey's traffic correction at ``estimate``: per simulated driver, the ratio of
+    its speed in the stream of drivers (:func:`.predict.simulated_stream`: leaders slow it,
+    at the survey's flow) to its speed on its own, and whether the survey's headway filter
+    keeps it. Simulating the stream at every step of the fit would cost seconds per
+    evaluation; the correction varies slowly with the parameters, so it is computed at the
+    estimate and the fit repeated (:func:`fit_in_traffic`)."""
+    model = response_model(problem.model, estimate.response)
+    for survey in problem.surveys:
+        if survey.vehicles_per_hour is None:
+            continue  # drivers meet no one: no correction
+        street, distance = _street_and_distance(problem, survey)
+        factor = estimate.speed_factors[survey.site]
+        memo: dict = {}
+        alone = predict.simulated_speeds_kmh(
+            model, street, survey.position, survey.ride_class, factor, problem.draws, memo
+        )
+        in_traffic, headways = predict.simulated_stream(
+            model,
+            street,
+            np.array([distance]),
+            survey.ride_class,
+            factor,
+            problem.draws,
+            survey.vehicles_per_hour,
+            memo,
+        )
+        ratio = np.where(alone > 0, in_traffic[:, 0] / np.maximum(alone, 1e-9), 1.0)
+        kept = np.ones(len(ratio), dtype=bool)
+        if survey.min_headway_s is not None:
+            kept = headways[:, 0] > survey.min_headway_s
+            if kept.sum() < 100:  # too few drivers left to describe: the filter is not copied
+                kept[:] = True
+        problem.corrections[survey.label] = (ratio, kept)
 
 
 def survey_log_likelihood(survey: SurveyData, cdf: np.ndarray) -> float:
@@ -250,7 +300,7 @@ def fit_once(
 ) -> Fit:
     """Both stages on ``surveys`` (the observed ones, or a bootstrap resample)."""
     factors = {}
-    for name, site in problem.sites.items():
+    for name in problem.sites:
         before = [s for s in surveys if s.site == name and s.period == "before"]
         free = _free_speed_parameters(before)
         factors[name] = fit_speed_factor(problem, before, free)
@@ -272,6 +322,24 @@ def fit_once(
     else:
         best, value = {}, objective({})
     return Fit(best, factors, -value)
+
+
+TRAFFIC_ITERATIONS = 2
+"""Refits with the traffic corrections updated at the estimate (two settle the estimates to
+well within their intervals in the recovery tests)."""
+
+
+def fit_in_traffic(problem: Problem) -> Fit:
+    """The fit with each survey's traffic correction updated at the estimate and refitted
+    :data:`TRAFFIC_ITERATIONS` times (no refit when no survey gives its flow)."""
+    problem.corrections.clear()
+    estimate = fit_once(problem, problem.surveys)
+    if all(s.vehicles_per_hour is None for s in problem.surveys):
+        return estimate
+    for _ in range(TRAFFIC_ITERATIONS):
+        update_traffic_corrections(problem, estimate)
+        estimate = fit_once(problem, problem.surveys, start=estimate.response or None)
+    return estimate
 
 
 def _initial(base: DriverModel, names):

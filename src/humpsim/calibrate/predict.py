@@ -22,6 +22,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import numba
 import numpy as np
 from scipy.special import ndtr
 
@@ -67,11 +68,14 @@ class CommonDraws:
     """Standard normal and uniform variates of ``n`` drivers, drawn once per fit."""
 
     speed_z: np.ndarray
+    gap_e: np.ndarray
+    """Standard exponential variates of the arrival gaps."""
     seed: int
 
     @classmethod
     def make(cls, n: int, seed: int) -> CommonDraws:
-        return cls(np.random.default_rng([seed, 1]).standard_normal(n), seed)
+        rng = np.random.default_rng([seed, 1])
+        return cls(rng.standard_normal(n), rng.standard_exponential(n), seed)
 
 
 def desired_speeds_kmh(
@@ -135,6 +139,154 @@ def simulated_speeds_kmh(
         rate = braking_rate_ms2(v0, v_next, drivers.decel_ms2, anticipation)
         speed = np.minimum(speed, np.sqrt((v_next / 3.6) ** 2 + 2 * rate * ahead_m))
     return speed * 3.6
+
+
+MIN_HEADWAY_S = 1.0
+"""Newell's time shift [s] of a follower behind its leader: SUMO's default tau (reaction
+time) of the Krauss model."""
+MIN_GAP_M = 2.5
+"""SUMO's default minGap [m] between a leader's rear and its follower's front."""
+STEP_M = 1.0
+"""Step [m] along the street of the stream's simulation."""
+
+
+def simulated_stream(
+    model: DriverModel,
+    street: Street,
+    positions_m: np.ndarray,
+    ride_class: str,
+    speed_factor: tuple[float, float],
+    draws: CommonDraws,
+    vehicles_per_hour: float | None,
+    memo: dict | None = None,
+) -> tuple[np.ndarray, np.ndarray]:
+    """(speeds [km/h], headways [s]) of each simulated driver at each of ``positions_m`` [m
+    along ``street``], shape (drivers, positions).
+
+    Drivers arrive at the street's start in a Poisson stream of ``vehicles_per_hour`` (gaps
+    of at least :data:`MIN_HEADWAY_S`; None: so far apart that none meets another), each at
+    its desired speed, in one lane without overtaking. Each follows its own speed envelope
+    (module docstring) but, by Newell's simplified car following (Newell 2002, Transp. Res.
+    B 36(3)), is never nearer its leader than a time shift :data:`MIN_HEADWAY_S` and a space
+    shift of the leader's length plus :data:`MIN_GAP_M`: a fast driver behind a slow one
+    crosses the humps at the slow one's speed, and its headway is short. ``memo`` (a dict kept
+    while ``model`` is unchanged) saves drawing the drivers again for each survey.
+    """
+    v0 = desired_speeds_kmh(street.speed_limit_kmh, *speed_factor, draws.speed_z) / 3.6
+    n = len(v0)
+    memo = {} if memo is None else memo
+    if ("drivers", ride_class) not in memo:
+        rng = np.random.default_rng([draws.seed, 2])
+        memo["drivers", ride_class] = model.draw(rng, n, ride_class)
+    drivers = memo["drivers", ride_class]
+    vehicle = get_vehicle(ride_class)
+    k = len(street.profiles)
+    crossing = np.empty((n, k))
+    rate = np.empty((n, k))
+    anticipation = model.anticipation_m if model.anticipation_m is not None else np.inf
+    for j, profile in enumerate(street.profiles):
+        key = ("crossing", ride_class, id(profile))
+        if key not in memo:
+            memo[key] = model.crossing_speed_kmh(profile, vehicle, drivers)
+        crossing[:, j] = np.minimum(v0 * 3.6, memo[key]) / 3.6
+        rate[:, j] = braking_rate_ms2(
+            v0 * 3.6, crossing[:, j] * 3.6, drivers.decel_ms2, anticipation
+        )
+    length_m = VEHICLE_LENGTH_M[ride_class]
+    centres = np.asarray(street.centres_m, dtype=float)
+    halves = np.array([p.length_m / 2 for p in street.profiles])
+    if vehicles_per_hour is None:
+        gaps = np.full(n, 1e6)  # no driver ever meets another
+    else:
+        mean_gap = max(3600.0 / vehicles_per_hour - MIN_HEADWAY_S, 1e-3)
+        gaps = MIN_HEADWAY_S + mean_gap * draws.gap_e
+    end_m = float(np.max(positions_m)) + STEP_M
+    speeds, times = _stream_kernel(
+        np.cumsum(gaps),
+        v0,
+        np.asarray(drivers.accel_ms2, dtype=float),
+        crossing,
+        rate,
+        centres - halves,
+        centres + halves + length_m,
+        end_m,
+        STEP_M,
+        MIN_HEADWAY_S,
+        length_m + MIN_GAP_M,
+        np.asarray(positions_m, dtype=float),
+    )
+    headways = np.empty_like(times)
+    headways[0] = np.inf
+    headways[1:] = np.diff(times, axis=0)
+    return speeds * 3.6, headways
+
+
+@numba.njit(cache=True)
+def _stream_kernel(
+    arrival_s,
+    v0,
+    accel,
+    crossing,
+    rate,
+    hump_start_m,
+    hold_end_m,
+    end_m,
+    step_m,
+    tau_s,
+    space_m,
+    positions_m,
+):  # pragma: no cover - compiled
+    """Each driver's speed [m/s] and time [s] at ``positions_m``, drivers in arrival order,
+    each one stepped along the street over the grid of ``step_m`` behind its leader's
+    trajectory (:func:`simulated_stream`)."""
+    n = len(v0)
+    cells = int(end_m / step_m) + 2
+    k = len(hump_start_m)
+    leader_t = np.full(cells, -1e18)
+    leader_u = np.full(cells, 1e3)
+    own_t = np.empty(cells)
+    own_u = np.empty(cells)
+    shift = int(round(space_m / step_m))
+    out_u = np.empty((n, len(positions_m)))
+    out_t = np.empty((n, len(positions_m)))
+    for i in range(n):
+        u = v0[i]
+        t = arrival_s[i]
+        for c in range(cells):
+            x = c * step_m
+            # the driver's own envelope at x: desired speed, a hump's crossing speed from its
+            # leading edge until the rear has cleared it, braking towards the humps ahead
+            cap = v0[i]
+            for h in range(k):
+                if hump_start_m[h] <= x <= hold_end_m[h]:
+                    cap = min(cap, crossing[i, h])
+                elif x < hump_start_m[h]:
+                    brake = np.sqrt(crossing[i, h] ** 2 + 2 * rate[i, h] * (hump_start_m[h] - x))
+                    cap = min(cap, brake)
+            if c > 0:
+                grown = np.sqrt(u * u + 2 * accel[i] * step_m)
+                new_u = min(cap, grown)
+                new_t = t + 2 * step_m / (u + new_u) if u + new_u > 0 else t + 1e3
+            else:
+                new_u = min(cap, u)
+                new_t = t
+            # Newell: at x no earlier than tau after the leader was space_m further on
+            ahead = min(c + shift, cells - 1)
+            earliest = leader_t[ahead] + tau_s
+            if new_t < earliest:
+                new_t = earliest
+                new_u = min(new_u, leader_u[ahead])
+            u, t = new_u, new_t
+            own_u[c] = u
+            own_t[c] = t
+        for p in range(len(positions_m)):
+            c = int(positions_m[p] / step_m)
+            f = positions_m[p] / step_m - c
+            out_u[i, p] = own_u[c] * (1 - f) + own_u[c + 1] * f
+            out_t[i, p] = own_t[c] * (1 - f) + own_t[c + 1] * f
+        leader_t[:] = own_t
+        leader_u[:] = own_u
+    return out_u, out_t
 
 
 def smoothed_cdf(speeds_kmh: np.ndarray, error_kmh: float) -> np.ndarray:

@@ -86,7 +86,7 @@ class FitTable(_Table):
     confidence: float = _field(0.95, "level of the intervals", gt=0, lt=1)
     seed: int = _field(1, "random seed of the bootstrap and the simulated drivers", ge=0)
     simulated_drivers: int = _field(
-        20_000,
+        8_000,
         "drivers simulated per survey for the predicted speed distribution",
         ge=1000,
         le=1_000_000,
@@ -158,6 +158,20 @@ class SurveyTable(_Table):
         "per-vehicle speeds are recorded to this (default: 1 if all are whole numbers, else 0.1)",
         "km/h",
         gt=0,
+    )
+    vehicles_per_hour: float | None = _field(
+        None,
+        "flow in the surveyed direction, all vehicles (default: from the file's passing "
+        "times or headways; none: drivers are taken to meet no one)",
+        "veh/h",
+        gt=0,
+    )
+    min_headway_s: float | None = _field(
+        None,
+        "binned or summary data: the headway over which the counter kept free-flowing "
+        "vehicles (per-vehicle files are filtered by [filters])",
+        "s",
+        ge=0,
     )
     mean_kmh: float | None = _field(None, "summary: mean speed", "km/h", gt=0)
     median_kmh: float | None = _field(None, "summary: median speed", "km/h", gt=0)

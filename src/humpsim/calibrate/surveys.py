@@ -71,6 +71,11 @@ class SurveyData:
     summary_sd_kmh: float | None = None
     speeds_kmh: np.ndarray | None = None
     """The kept per-vehicle speeds (plots and quantiles), None for binned or summary data."""
+    min_headway_s: float | None = None
+    """The headway filter applied to the data [s] (None: none; the prediction applies the
+    same one to the simulated drivers)."""
+    vehicles_per_hour: float | None = None
+    """The flow in the surveyed direction [veh/h], all vehicles (None: unknown)."""
     notes: list[str] = field(default_factory=list)
 
     @property
@@ -139,6 +144,8 @@ def read_survey(
     base = dict(site=site_name, survey=label, period=survey.period, position=position)
     if survey.file is None:
         n = survey.n
+        base["vehicles_per_hour"] = survey.vehicles_per_hour
+        base["min_headway_s"] = survey.min_headway_s
         notes = []
         if n is None:
             n = ASSUMED_SUMMARY_N
@@ -246,6 +253,21 @@ def _headways_s(path, frame, direction) -> np.ndarray | None:
     return gaps.reindex(times.index).fillna(np.inf).to_numpy()
 
 
+def _flow_veh_h(path, frame, headways) -> float | None:
+    """Vehicles per hour of a per-vehicle file's rows: from their passing times (count over
+    the time they span), else from their mean headway; None without either."""
+    if "time" in frame.columns and len(frame) > 2:
+        seconds = pd.to_numeric(frame["time"], errors="coerce")
+        if seconds.isna().any():
+            seconds = (pd.to_datetime(frame["time"]) - pd.Timestamp(0)).dt.total_seconds()
+        span = float(seconds.max() - seconds.min())
+        return 3600.0 * (len(frame) - 1) / span if span > 0 else None
+    if headways is not None:
+        finite = headways[np.isfinite(headways)]
+        return 3600.0 / float(np.mean(finite)) if len(finite) and np.mean(finite) > 0 else None
+    return None
+
+
 def _per_vehicle(path, frame, survey, filters, base) -> list[SurveyData]:
     speeds = _numbers(path, frame, "speed_kmh")
     if (speeds < 0).any():
@@ -259,6 +281,9 @@ def _per_vehicle(path, frame, survey, filters, base) -> list[SurveyData]:
     direction = frame["direction"].astype(str).to_numpy() if "direction" in frame else None
     headways = _headways_s(path, frame, direction if direction is not None else 0)
     classes = _classes(path, frame, survey)
+    flow = survey.vehicles_per_hour
+    if flow is None:
+        flow = _flow_veh_h(path, frame, headways)
     notes = []
     if headways is None:
         notes.append("no headway_s or time column: no free-flow (headway) filter")
@@ -302,6 +327,8 @@ def _per_vehicle(path, frame, survey, filters, base) -> list[SurveyData]:
         out.append(
             SurveyData(
                 **base,
+                min_headway_s=None if headways is None else filters.min_headway_s,
+                vehicles_per_hour=flow,
                 ride_class=ride_class,
                 low_kmh=values - resolution / 2,
                 high_kmh=values + resolution / 2,
@@ -351,6 +378,8 @@ def _binned(path, frame, survey, filters, base) -> list[SurveyData]:
         out.append(
             SurveyData(
                 **base,
+                min_headway_s=survey.min_headway_s,
+                vehicles_per_hour=survey.vehicles_per_hour,
                 ride_class=str(ride_class),
                 low_kmh=bins.low.to_numpy(dtype=float),
                 high_kmh=bins.high.to_numpy(dtype=float),
