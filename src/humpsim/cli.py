@@ -656,20 +656,19 @@ def cmd_calibrate(args: argparse.Namespace) -> None:
         raise ValueError(
             f"{out_dir}: exists and is not empty (choose another --out or pass --overwrite)"
         )
-    bar = None
-    if not (args.quiet or args.json):
-        from tqdm import tqdm
-
-        bar = tqdm(desc="bootstrap", unit="fit", leave=False)
+    bars = []  # made at the first resample: input errors come before it, on a line of their own
 
     def progress(done, total):
-        bar.total = total
-        bar.update(done - bar.n)
+        if not bars:
+            from tqdm import tqdm
+
+            bars.append(tqdm(total=total, desc="bootstrap", unit="fit", leave=False))
+        bars[0].update(done - bars[0].n)
 
     try:
-        result = calibrate(args.site, progress=progress if bar is not None else None)
+        result = calibrate(args.site, progress=None if args.quiet or args.json else progress)
     finally:
-        if bar is not None:
+        for bar in bars:
             bar.close()
     written = write_outputs(result, out_dir, overwrite=args.overwrite)
     if args.json:

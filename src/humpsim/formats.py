@@ -234,7 +234,7 @@ def _driver_fields():
                 description="the driver model: one of " + ", ".join(model_names()),
                 json_schema_extra={"model_default": model_names()[0]},
             ),
-        )
+        ),
     }
     for name, default in driver_model().to_dict().items():
         if name == "model":

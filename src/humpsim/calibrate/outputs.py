@@ -163,7 +163,7 @@ def parameter_rows(result: Calibration) -> list[tuple[str, str, str, str]]:
 
 def survey_rows(result: Calibration) -> list[tuple[str, ...]]:
     """(survey, where, n, observed V50/V85, predicted V50/V85, role) rows."""
-    rows = []
+    rows: list[tuple[str, ...]] = []
     for q in result.quality:
         role = "fitted" if q.fitted else "held out: predicted"
 

@@ -298,7 +298,7 @@ def smoothed_cdf(speeds_kmh: np.ndarray, error_kmh: float) -> np.ndarray:
     index = position.astype(int)
     upper = position - index
     mass = np.bincount(index, 1 - upper, len(_GRID)) + np.bincount(index + 1, upper, len(_GRID))
-    mass /= len(speeds_kmh)
+    mass = mass / len(speeds_kmh)
     half_width = int(np.ceil(5 * error_kmh / GRID_STEP_KMH))
     offsets = np.arange(-half_width, half_width + 1) * GRID_STEP_KMH
     kernel = np.diff(

@@ -8,7 +8,7 @@ tables of docs/calibration.md are generated from it (:data:`SITE_TABLES`).
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Annotated, Literal
+from typing import TYPE_CHECKING, Annotated, Literal
 
 import annotated_types
 from pydantic import create_model, model_validator
@@ -50,6 +50,12 @@ SiteHump = create_model(
     "`humpsim design`, measured included) and where it is.",
     **_profile_option_fields(),
 )
+
+
+if TYPE_CHECKING:  # create_model's class is no type to mypy; its base has every attribute used
+    SiteHumpTable = _HumpBase
+else:
+    SiteHumpTable = SiteHump
 
 
 class FiltersTable(_Table):
@@ -205,7 +211,7 @@ class SiteTable(_Table):
     hold_out: bool = _field(
         False, "not fitted: its after surveys are predicted from the others' fit"
     )
-    hump: list[SiteHump] = _field([], "the humps (none before they are built)")  # type: ignore[valid-type]
+    hump: list[SiteHumpTable] = _field([], "the humps (none before they are built)")
     survey: list[SurveyTable] = _field(..., "the surveys", min_length=1)
 
     @model_validator(mode="after")

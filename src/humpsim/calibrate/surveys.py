@@ -130,7 +130,8 @@ def ite_sample_size(sd_kmh: float, percentile: float, permitted_error_kmh: float
 
     u = float(norm.ppf(percentile / 100.0))
     z = 1.959963984540054
-    return int(np.ceil(sd_kmh**2 * z**2 * (2 + u * u) / (2 * permitted_error_kmh**2)))
+    # rounded to the nearest vehicle, as ITE's example does (18.4 -> 18)
+    return int(round(sd_kmh**2 * z**2 * (2 + u * u) / (2 * permitted_error_kmh**2)))
 
 
 # --- reading ---------------------------------------------------------------------------------

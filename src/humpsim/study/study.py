@@ -272,7 +272,9 @@ def _run_scenario_raw(base_raw, base_path, duration, seed, scale, mix, driver_ov
     if "file" in driver:
         driver["file"] = str((base_path.parent / driver["file"]).resolve())
     if driver_overrides and "file" in driver_overrides:
-        raw["driver"] = dict(driver_overrides)  # a level's own driver-model file replaces the base's
+        raw["driver"] = dict(
+            driver_overrides
+        )  # a level's own driver-model file replaces the base's
     elif driver_overrides:
         raw["driver"] = driver | driver_overrides
     raw.pop("humps", None)  # each run gets its own hump file
