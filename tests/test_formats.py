@@ -15,6 +15,7 @@ import pytest
 
 from cli_helpers import run
 from humpsim import formats
+from humpsim.calibrate.site import SITE_TABLES
 from humpsim.study.study import StudyError, load_study
 from humpsim.traffic import humps as hump_files
 from humpsim.traffic import scenario as scenario_files
@@ -416,14 +417,18 @@ def test_every_shipped_file_validates_unchanged():
 
 
 def test_every_field_is_described():
-    for _, model in formats.SCENARIO_TABLES + formats.STUDY_TABLES:
+    for _, model in formats.SCENARIO_TABLES + formats.STUDY_TABLES + SITE_TABLES:
         for name, info in model.model_fields.items():
             assert info.description, f"{model.__name__}.{name} has no description"
 
 
 @pytest.mark.parametrize(
     "doc, tables",
-    [("scenario-format.md", formats.SCENARIO_TABLES), ("study-format.md", formats.STUDY_TABLES)],
+    [
+        ("scenario-format.md", formats.SCENARIO_TABLES),
+        ("study-format.md", formats.STUDY_TABLES),
+        ("calibration.md", SITE_TABLES),
+    ],
 )
 def test_docs_field_tables_are_up_to_date(doc, tables):
     """Regenerate with ``python -c 'from humpsim import formats; formats.write_docs("docs")'``."""

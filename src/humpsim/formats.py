@@ -895,7 +895,7 @@ def field_tables(tables: Sequence[tuple[str, type[BaseModel]]]) -> str:
                 else _default(extra.get("model_default", info.default))
             )
             parts.append(
-                f"| `{name}` | {_type_name(info.annotation, info.metadata)} "
+                f"| `{info.alias or name}` | {_type_name(info.annotation, info.metadata)} "
                 f"| {extra.get('unit', '')} | {_range(info.annotation, info.metadata)} "
                 f"| {default} | {info.description or ''} |"
             )
@@ -913,7 +913,8 @@ def _annotation_in(model, dotted):
 
 
 def write_docs(docs_dir: str | Path) -> None:
-    """Regenerate the field tables of docs/scenario-format.md and docs/study-format.md."""
+    """Regenerate the field tables of docs/scenario-format.md, docs/study-format.md and
+    docs/calibration.md."""
     from ._generated import replace_generated_block
 
     docs_dir = Path(docs_dir)
@@ -921,6 +922,9 @@ def write_docs(docs_dir: str | Path) -> None:
         docs_dir / "scenario-format.md", DOC_BEGIN, field_tables(SCENARIO_TABLES)
     )
     replace_generated_block(docs_dir / "study-format.md", DOC_BEGIN, field_tables(STUDY_TABLES))
+    from .calibrate.site import SITE_TABLES  # here: the site file's schema builds on this module
+
+    replace_generated_block(docs_dir / "calibration.md", DOC_BEGIN, field_tables(SITE_TABLES))
 
 
 def _summary(doc):
@@ -938,6 +942,8 @@ def _type_name(annotation, metadata=()) -> str:
         return _type_name(args[0], args[1:])
     if origin in (typing.Union, types.UnionType):
         return " or ".join(_type_name(a) for a in args if a is not type(None))
+    if origin is Literal:
+        return " or ".join(f'`"{a}"`' for a in args)
     if origin is list:
         item = _type_name(args[0])
         return "list of tables" if item == "table" else f"list of {item}"
