@@ -338,3 +338,39 @@ def test_worked_example_recovers_its_tolerance(tmp_path, capsys):
     assert inside, p
     toml = (tmp_path / "cal" / "driver.toml").read_text()
     assert "[calibration.parameters.tolerance_median_g]" in toml
+
+
+@pytest.mark.slow
+def test_sites_share_parameters_and_a_held_out_site_is_predicted(simulated, tmp_path, capsys):
+    """Two sites (two humps of the simulated street as separate surveys) share one fit; a
+    third, held out, is predicted from it: its observed median at the hump within 1.5 km/h, and it
+    is not among the surveys the parameters were fitted to."""
+    sites = []
+    for name, hump, hold_out in (("a", "h3", False), ("b", "h5", False), ("c", "h7", True)):
+        sites.append(
+            f"""
+[[site]]
+name = "{name}"
+speed_limit_kmh = 50
+length_m = 956.8
+hold_out = {str(hold_out).lower()}
+{_humps_toml()}
+[[site.survey]]
+period = "after"
+at_hump = "{hump}"
+file = "{simulated}/crossings.csv"
+where = {{ hump_id = "{hump}" }}
+columns = {{ speed_kmh = "crossing_speed_mean_kmh", time = "entry_time_s" }}
+"""
+        )
+    site = tmp_path / "sites.toml"
+    site.write_text("[fit]\nbootstrap = 5\n" + "".join(sites))
+    result = _calibrate(site, tmp_path, capsys)
+    held = next(s for s in result["surveys"] if s["site"] == "c")
+    assert not held["fitted"]
+    # the median: the V85 of the 40-60 free-flowing vehicles a hump keeps varies by +-2 km/h
+    assert held["predicted"]["median_kmh"] == pytest.approx(
+        held["observed"]["median_kmh"], abs=1.5
+    )
+    fitted_to = result["parameters"]["tolerance_median_g"]["fitted_to"]
+    assert "a/" in fitted_to and "b/" in fitted_to and "c/" not in fitted_to
