@@ -369,8 +369,6 @@ columns = {{ speed_kmh = "crossing_speed_mean_kmh", time = "entry_time_s" }}
     held = next(s for s in result["surveys"] if s["site"] == "c")
     assert not held["fitted"]
     # the median: the V85 of the 40-60 free-flowing vehicles a hump keeps varies by +-2 km/h
-    assert held["predicted"]["median_kmh"] == pytest.approx(
-        held["observed"]["median_kmh"], abs=1.5
-    )
+    assert held["predicted"]["median_kmh"] == pytest.approx(held["observed"]["median_kmh"], abs=1.5)
     fitted_to = result["parameters"]["tolerance_median_g"]["fitted_to"]
     assert "a/" in fitted_to and "b/" in fitted_to and "c/" not in fitted_to

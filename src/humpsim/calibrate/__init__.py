@@ -31,6 +31,8 @@ from .fit import (
     fit_in_traffic,
     fit_once,
     identifiable,
+    predicted_cdf,
+    response_model,
 )
 from .predict import CommonDraws, Street
 from .site import SiteFile, load_site_file
@@ -87,7 +89,7 @@ def calibrate(site_path: str | Path, progress=None) -> Calibration:
     one line naming file, field and value for bad input."""
     site_path = Path(site_path)
     spec = load_site_file(site_path)
-    problem, notes = build_problem(spec, site_path)
+    problem = build_problem(spec, site_path)
     estimate = fit_in_traffic(problem)
     rng = np.random.default_rng([spec.fit.seed, 3])
     samples = []
@@ -96,16 +98,15 @@ def calibrate(site_path: str | Path, progress=None) -> Calibration:
         samples.append(fit_once(problem, resampled, start=estimate.response or None))
         if progress is not None:
             progress(b + 1, spec.fit.bootstrap)
-    return _summarise(spec, site_path, problem, estimate, samples, notes)
+    return _summarise(spec, site_path, problem, estimate, samples)
 
 
-def build_problem(spec: SiteFile, site_path: Path) -> tuple[Problem, list[str]]:
+def build_problem(spec: SiteFile, site_path: Path) -> Problem:
     """The :class:`~.fit.Problem` of a validated site file: its streets in both directions,
     its surveys read and filtered, the free parameters chosen."""
     model = driver_model(spec.fit.model)
     sites: dict[str, SiteGeometry] = {}
     surveys: list[SurveyData] = []
-    notes: list[str] = []
     for i, site in enumerate(spec.site):
         name = site.name or f"site{i + 1}"
         names = site.hump_names()
@@ -158,7 +159,7 @@ def build_problem(spec: SiteFile, site_path: Path) -> tuple[Problem, list[str]]:
         free=free,
         warnings=warnings,
     )
-    return problem, notes
+    return problem
 
 
 def _position(survey, site, ordered_names) -> Position:
@@ -187,9 +188,7 @@ def _percentile_interval(values, confidence):
     return float(np.percentile(values, tail)), float(np.percentile(values, 100 - tail))
 
 
-def _summarise(spec, site_path, problem, estimate: Fit, samples: list[Fit], notes):
-    from .fit import predicted_cdf, response_model
-
+def _summarise(spec, site_path, problem, estimate: Fit, samples: list[Fit]) -> Calibration:
     confidence = spec.fit.confidence
     response = {}
     for name, value in estimate.response.items():
@@ -205,7 +204,6 @@ def _summarise(spec, site_path, problem, estimate: Fit, samples: list[Fit], note
         )
         fitted_factor[site] = any(s.site == site and s.period == "before" for s in problem.surveys)
     model = response_model(problem.model, estimate.response)
-    base = problem.model.to_dict()
     fixed = {
         k: v
         for k, v in model.to_dict().items()
@@ -227,7 +225,6 @@ def _summarise(spec, site_path, problem, estimate: Fit, samples: list[Fit], note
                 f"formula asks for V{spec.fit.percentile:g} within "
                 f"{spec.fit.permitted_error_kmh:g} km/h"
             )
-    del base
     return Calibration(
         name=spec.name or site_path.stem,
         site_file=site_path,
@@ -239,7 +236,7 @@ def _summarise(spec, site_path, problem, estimate: Fit, samples: list[Fit], note
         speed_factor_fitted=fitted_factor,
         quality=quality,
         warnings=warnings,
-        notes=notes + [n for s in problem.surveys for n in (f"{s.label}: {x}" for x in s.notes)],
+        notes=[f"{s.label}: {note}" for s in problem.surveys for note in s.notes],
         confidence=confidence,
         bootstrap=spec.fit.bootstrap,
         fitted_to=fitted_to,

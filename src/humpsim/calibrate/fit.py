@@ -197,8 +197,8 @@ def survey_log_likelihood(survey: SurveyData, cdf: np.ndarray) -> float:
 
 def predicted_sd_kmh(cdf: np.ndarray) -> float:
     density = np.diff(cdf, prepend=0.0)
-    mean = float((density * predict._GRID).sum())
-    return float(np.sqrt(max((density * (predict._GRID - mean) ** 2).sum(), 1e-6)))
+    mean = float((density * predict.GRID_KMH).sum())
+    return float(np.sqrt(max((density * (predict.GRID_KMH - mean) ** 2).sum(), 1e-6)))
 
 
 def response_model(base: DriverModel, response: dict[str, float]) -> DriverModel:

@@ -239,7 +239,7 @@ def plot_fit(result: Calibration, directory: Path) -> list[str]:
     figure, axes = plt.subplots(
         rows, columns, figsize=(4.2 * columns, 3.3 * rows), squeeze=False, layout="constrained"
     )
-    grid = predict._GRID
+    grid = predict.GRID_KMH
     for axis, q in zip(axes.flat, quality):
         s = q.survey
         t = s.truncation_kmh

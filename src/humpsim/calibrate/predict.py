@@ -1,21 +1,23 @@
 """The speed distribution a driver model predicts at a survey position.
 
 A population of drivers is simulated on the street as the controller drives them
-(:mod:`humpsim.traffic.controller`), in closed form per driver: driver i has a desired
-speed v0 = limit x f (f normal, SUMO's speedFactor, cut to [0.2, 2]), crosses hump k at
-v_k = min(v0, the model's crossing speed), re-accelerates at its rate a after a hump and
-brakes at its rate b, or harder within the model's anticipation distance D
-(:func:`humpsim.drivers.braking_rate_ms2`), before the next one. Its speed at a point x
+(:mod:`humpsim.traffic.controller`): driver i has a desired speed v0 = limit x f (f normal,
+SUMO's speedFactor, cut to [0.2, 2]), crosses hump k at v_k = min(v0, the model's crossing
+speed), re-accelerates at its rate a after a hump and brakes at its rate b, or harder within
+the model's anticipation distance D (:func:`humpsim.drivers.braking_rate_ms2`), before the
+next one. On its own (:func:`simulated_speeds_kmh`, closed form) its speed at a point x
 between humps k and k+1 is
 
     min(v0, sqrt(v_k^2 + 2 a (x - e_k)), sqrt(v_(k+1)^2 + 2 b (s_(k+1) - x)))
 
 (e_k where the front is when the rear clears hump k: its trailing edge plus the vehicle's
-length; s_(k+1) the leading edge of the next), on a hump its
-crossing speed, and with no humps v0. The predicted distribution adds the instrument's
-measurement error (normal): its cumulative distribution function is the simulated speeds'
-smoothed by that error, evaluated on a 0.05 km/h grid. The drivers are drawn once per fit
-(common random numbers), so the prediction is a smooth function of the parameters.
+length; s_(k+1) the leading edge of the next), on a hump its crossing speed, and with no
+humps v0. In traffic (:func:`simulated_stream`) the same drivers arrive in a Poisson stream
+and follow their leaders (Newell's car following). The predicted distribution adds the
+instrument's measurement error (normal): its cumulative distribution function is the
+simulated speeds' smoothed by that error, on a 0.05 km/h grid (:data:`GRID_KMH`). The drivers
+are drawn once per fit (common random numbers), so the prediction is a smooth function of the
+parameters.
 """
 
 from __future__ import annotations
@@ -33,7 +35,8 @@ from .surveys import Position
 
 GRID_STEP_KMH = 0.05
 GRID_TOP_KMH = 250.0
-_GRID = np.arange(0.0, GRID_TOP_KMH + GRID_STEP_KMH / 2, GRID_STEP_KMH)
+GRID_KMH = np.arange(0.0, GRID_TOP_KMH + GRID_STEP_KMH / 2, GRID_STEP_KMH)
+"""Speeds [km/h] the predicted distributions are given at."""
 
 VEHICLE_LENGTH_M = {
     "passenger": 5.0,
@@ -294,10 +297,12 @@ def smoothed_cdf(speeds_kmh: np.ndarray, error_kmh: float) -> np.ndarray:
     ``speeds_kmh`` plus a normal measurement error of sd ``error_kmh`` [km/h]: the speeds
     linearly binned onto the grid (continuous in the speeds), convolved with the error's
     density, summed."""
-    position = np.clip(speeds_kmh / GRID_STEP_KMH, 0, len(_GRID) - 1.000001)
+    position = np.clip(speeds_kmh / GRID_STEP_KMH, 0, len(GRID_KMH) - 1.000001)
     index = position.astype(int)
     upper = position - index
-    mass = np.bincount(index, 1 - upper, len(_GRID)) + np.bincount(index + 1, upper, len(_GRID))
+    mass = np.bincount(index, 1 - upper, len(GRID_KMH)) + np.bincount(
+        index + 1, upper, len(GRID_KMH)
+    )
     mass = mass / len(speeds_kmh)
     half_width = int(np.ceil(5 * error_kmh / GRID_STEP_KMH))
     offsets = np.arange(-half_width, half_width + 1) * GRID_STEP_KMH
@@ -310,7 +315,7 @@ def smoothed_cdf(speeds_kmh: np.ndarray, error_kmh: float) -> np.ndarray:
 
 def cdf_at(cdf: np.ndarray, speeds_kmh) -> np.ndarray:
     """The grid's cumulative distribution interpolated at ``speeds_kmh`` [km/h]."""
-    return np.interp(speeds_kmh, _GRID, cdf)
+    return np.interp(speeds_kmh, GRID_KMH, cdf)
 
 
 def quantile_kmh(cdf: np.ndarray, share, truncation_kmh: float = 0.0) -> np.ndarray:
@@ -319,12 +324,12 @@ def quantile_kmh(cdf: np.ndarray, share, truncation_kmh: float = 0.0) -> np.ndar
     base = float(cdf_at(cdf, truncation_kmh))
     conditional = (cdf - base) / max(1.0 - base, 1e-12)
     increasing = np.maximum.accumulate(conditional + np.arange(len(cdf)) * 1e-15)
-    return np.interp(share, increasing, _GRID)
+    return np.interp(share, increasing, GRID_KMH)
 
 
 def mean_kmh(cdf: np.ndarray, truncation_kmh: float = 0.0) -> float:
     """Mean speed [km/h] of the distribution above ``truncation_kmh``."""
     density = np.diff(cdf, prepend=0.0)
-    above = _GRID > truncation_kmh
+    above = GRID_KMH > truncation_kmh
     total = density[above].sum()
-    return float((density[above] * _GRID[above]).sum() / max(total, 1e-12))
+    return float((density[above] * GRID_KMH[above]).sum() / max(total, 1e-12))

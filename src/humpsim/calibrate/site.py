@@ -207,11 +207,13 @@ class SiteTable(_Table):
 
     name: str | None = _field(None, "label (default: site<number>)", min_length=1)
     speed_limit_kmh: float = _field(..., "the posted limit", "km/h", gt=0, le=200)
-    length_m: float = _field(..., "length of the surveyed street", "m", gt=0)
+    length_m: float = _field(..., "length of the surveyed street", "m", gt=0, le=20_000)
     hold_out: bool = _field(
         False, "not fitted: its after surveys are predicted from the others' fit"
     )
-    hump: list[SiteHumpTable] = _field([], "the humps (none before they are built)")
+    hump: list[SiteHumpTable] = _field(
+        [], "the humps (none before they are built)", max_length=1000
+    )
     survey: list[SurveyTable] = _field(..., "the surveys", min_length=1)
 
     @model_validator(mode="after")
