@@ -164,12 +164,16 @@ def _binned(frame, column, path):
 
 
 @pytest.mark.slow
-def test_known_tolerance_recovered_from_binned_counts(simulated, tmp_path, capsys):
-    """The same hump's crossings as 5 km/h bins of the free-flowing vehicles (the counter's
-    headway filter stated): the known median tolerance lies inside its interval."""
+def test_known_drivers_recovered_from_binned_counts(simulated, tmp_path, capsys):
+    """The same hump's crossings and the speeds midway between h5 and h6 as 5 km/h bins of
+    the free-flowing vehicles (the counter's headway filter stated): the known median
+    tolerance and re-acceleration lie inside their intervals."""
     crossings = pd.read_csv(simulated / "crossings.csv")
     at_h4 = crossings[(crossings.hump_id == "h4") & ~(crossings.headway_s <= 4)]
     _binned(at_h4, "crossing_speed_mean_kmh", tmp_path / "bins.csv")
+    spot = pd.read_csv(simulated / "spot_speeds_midway.csv")
+    midway = spot[(spot.run == "humps") & (spot.after_hump == "h5")].sort_values("time_s")
+    _binned(midway[~(midway.time_s.diff() <= 4)], "speed_kmh", tmp_path / "midway.csv")
     flow = 3600 * (len(crossings[crossings.hump_id == "h4"]) - 1) / np.ptp(at_h4.entry_time_s)
     site = _site(
         tmp_path,
@@ -180,11 +184,19 @@ def test_known_tolerance_recovered_from_binned_counts(simulated, tmp_path, capsy
         file = "bins.csv"
         vehicles_per_hour = {flow:.0f}
         min_headway_s = 4
+
+        [[site.survey]]
+        period = "after"
+        midway = ["h5", "h6"]
+        file = "midway.csv"
+        vehicles_per_hour = {flow:.0f}
+        min_headway_s = 4
         """,
     )
     result = _calibrate(site, tmp_path, capsys)
-    inside, p = _inside(result, "tolerance_median_g", KNOWN["tolerance_median_g"])
-    assert inside, p
+    for name, value in KNOWN.items():
+        inside, p = _inside(result, name, value)
+        assert inside, (name, p)
     assert "no before survey" in " ".join(result["warnings"])
 
 

@@ -256,8 +256,11 @@ def plot_fit(result: Calibration, directory: Path) -> list[str]:
             axis.plot(edges, observed * 100, "o-", ms=3, color="C1", label="observed (bins)")
         else:
             for stat, value in s.summaries.items():
-                share = {"mean_kmh": 50, "median_kmh": 50, "v85_kmh": 85, "v15_kmh": 15}[stat]
-                axis.plot(value, share, "o", color="C1")
+                if stat == "mean_kmh":  # no share of its own: a mark on the axis
+                    axis.axvline(value, color="C1", ls=":", label="observed mean")
+                    continue
+                share = {"median_kmh": 50, "v85_kmh": 85, "v15_kmh": 15}[stat]
+                axis.plot(value, share, "o", color="C1", label=f"observed {stat[:-4]}")
         low, high = predict.quantile_kmh(q.cdf, [0.002, 0.998], t)
         axis.set_xlim(max(low - 3, 0), high + 3)
         axis.set_ylim(0, 100)
@@ -267,7 +270,8 @@ def plot_fit(result: Calibration, directory: Path) -> list[str]:
         axis.grid(alpha=0.3)
     for axis in list(axes.flat)[len(quality) :]:
         axis.set_visible(False)
-    axes.flat[0].legend(fontsize=8, loc="lower right")
+    for axis in list(axes.flat)[: len(quality)]:
+        axis.legend(fontsize=7, loc="lower right")
     figure.savefig(directory / "speeds.png", dpi=110)
     plt.close(figure)
 
@@ -290,8 +294,9 @@ def plot_fit(result: Calibration, directory: Path) -> list[str]:
     axis.plot([0, top + 5], [0, top + 5], color="grey", lw=0.8)
     axis.set_xlabel("predicted speed quantile (km/h)")
     axis.set_ylabel("observed speed quantile (km/h)")
-    axis.set_title("Quantiles 5 % to 95 %", fontsize=10)
-    axis.legend(fontsize=7)
+    axis.set_title("Quantiles 5 % to 95 % (surveys with distributions)", fontsize=10)
+    if axis.get_legend_handles_labels()[0]:
+        axis.legend(fontsize=7)
     axis.grid(alpha=0.3)
     figure.savefig(directory / "qq.png", dpi=110)
     plt.close(figure)

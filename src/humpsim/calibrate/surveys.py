@@ -49,7 +49,7 @@ class Position:
             ordered = names[::-1] if self.backward else names
             return f"at {ordered[self.index]}{way}"
         if self.kind == "free":
-            return "no humps"
+            return f"{self.distance_m:g} m along{way}, no humps"
         return f"{self.distance_m:g} m along{way}"
 
 
