@@ -384,3 +384,38 @@ columns = {{ speed_kmh = "crossing_speed_mean_kmh", time = "entry_time_s" }}
     assert held["predicted"]["median_kmh"] == pytest.approx(held["observed"]["median_kmh"], abs=1.5)
     fitted_to = result["parameters"]["tolerance_median_g"]["fitted_to"]
     assert "a/" in fitted_to and "b/" in fitted_to and "c/" not in fitted_to
+
+
+def test_a_study_takes_driver_files_in_its_levels_and_from_the_command_line(tmp_path):
+    """A `[[driver]]` level with `file` replaces the base scenario's driver model in its runs
+    (the file's content is part of each run's identity), and `--driver` replaces the base's."""
+    from humpsim.study.study import load_study
+
+    calibrated = tmp_path / "driver.toml"
+    calibrated.write_text('[driver]\nmodel = "field"\ntolerance_median_g = 0.5\n')
+    study = tmp_path / "study.toml"
+    study.write_text(
+        textwrap.dedent(
+            f"""
+            base_scenario = "{ROOT / "scenarios/corridor.toml"}"
+            seeds = [1]
+            duration_s = 60
+            [placement]
+            hump_files = ["{ROOT / "scenarios/corridor.humps.add.xml"}"]
+            [[driver]]
+            name = "default"
+            [[driver]]
+            name = "calibrated"
+            file = "driver.toml"
+            """
+        )
+    )
+    runs = {run.factors["driver"]: run.config for run in load_study(study).runs}
+    assert "driver" not in runs["default"]["scenario"] or not runs["default"]["scenario"]["driver"]
+    assert runs["calibrated"]["scenario"]["driver"] == {"file": str(calibrated)}
+    assert str(calibrated) in runs["calibrated"]["inputs_sha256"]
+    other = tmp_path / "other.toml"
+    other.write_text('[driver]\nmodel = "field"\ntolerance_median_g = 0.4\n')
+    replaced = {r.factors["driver"]: r.config for r in load_study(study, other).runs}
+    assert replaced["default"]["scenario"]["driver"] == {"file": str(other.resolve())}
+    assert replaced["calibrated"]["scenario"]["driver"] == {"file": str(calibrated)}
