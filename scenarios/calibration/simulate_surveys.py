@@ -33,9 +33,9 @@ seed = 11
 duration_s = 5400
 step_length_s = 0.2
 [sumo]
-net = "{(HERE / '../../networks/corridor.net.xml').resolve()}"
+net = "{(HERE / "../../networks/corridor.net.xml").resolve()}"
 [humps]
-file = "{(HERE / '../corridor.humps.add.xml').resolve()}"
+file = "{(HERE / "../corridor.humps.add.xml").resolve()}"
 [[demand.flow]]
 id = "east"
 edges = ["E0", "E1", "E2", "E3"]
@@ -74,9 +74,9 @@ def main():
     before = spot[(spot.run == "baseline") & (spot.after_hump == "h3")].sort_values("time_s")
     pd.DataFrame(
         {
-            "Timestamp": (start + pd.to_timedelta(before.time_s, unit="s")).dt.strftime(
-                "%Y-%m-%d %H:%M:%S.%f"
-            ).str[:-4],
+            "Timestamp": (start + pd.to_timedelta(before.time_s, unit="s"))
+            .dt.strftime("%Y-%m-%d %H:%M:%S.%f")
+            .str[:-4],
             "Dir": "EB",
             "Speed (km/h)": before.speed_kmh.round(0).astype(int),
             "Class": "Car",
