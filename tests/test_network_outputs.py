@@ -9,17 +9,18 @@ the baseline every car drives at the limit, 50 km/h = 13.889 m/s, everywhere.
 
 from __future__ import annotations
 
-import io
 import json
 import subprocess
 from pathlib import Path
 
 import matplotlib.image
+import matplotlib.pyplot
 import numpy as np
 import pandas as pd
 import pytest
 import sumolib
 
+from humpsim.profiles import make_profile
 from humpsim.traffic import humps as hump_files
 from humpsim.traffic import maps, network_outputs
 from humpsim.traffic.run import run_scenario
@@ -190,7 +191,8 @@ def test_noise_adds_energetically(flat_run):
 
 def test_maps_render_with_the_humps(flat_run):
     """The maps decode as images; each hump sits where its lane position puts it (on E1,
-    pos 0 is at x = 237.2 m, networks/README.md) and darkens the map."""
+    pos 0 is at x = 237.2 m, networks/README.md), is drawn there in black and labelled with
+    its number (ids h1, h2, ...: the prefix h named once)."""
     for name in ("network_map.png", "volume_change_map.png", "speed_change_map.png"):
         image = matplotlib.image.imread(flat_run.out_dir / name)
         assert image.ndim == 3 and min(image.shape[:2]) > 200, name
@@ -204,14 +206,34 @@ def test_maps_render_with_the_humps(flat_run):
         assert points[i, 0] == pytest.approx(237.2 + humps[i].pos_m + 3.7 / 2, abs=0.01)
         assert points[i, 1] < -1.6  # the eastbound lane (y = -1.6 m), shifted to its right
 
-    def dark_pixels(with_humps):
-        fig = maps.map_figure(net, humps if with_humps else [], None, None, "")
-        buffer = io.BytesIO()
-        fig.savefig(buffer, format="png", dpi=80)
-        image = matplotlib.image.imread(io.BytesIO(buffer.getvalue()))
-        return int((image[..., :3].max(axis=2) < 0.2).sum())
+    fig = maps.map_figure(net, humps, edges_table(flat_run).reset_index(), "change_vehicles", "")
+    map_ax, bar_ax = fig.axes
+    labels = sorted(t.get_text() for t in map_ax.texts)
+    assert labels == sorted(h.id.removeprefix("h") for h in humps)
+    # the colour bar as tall as the map
+    assert bar_ax.get_position().height == pytest.approx(map_ax.get_position().height)
+    fig.canvas.draw()
+    image = np.asarray(fig.canvas.buffer_rgba())[..., :3]
+    for x, y in map_ax.transData.transform(points):
+        row, column = int(round(image.shape[0] - y)), int(round(x))
+        around = image[row - 2 : row + 3, column - 2 : column + 3]
+        assert (around.max(axis=2) < 60).any(), (x, y)  # a black tick across the lane
+    matplotlib.pyplot.close(fig)
 
-    assert dark_pixels(True) > dark_pixels(False) + 10 * len(humps)
+
+def test_maps_show_the_humped_area():
+    """A map of humps on E1 alone shows E1 and a margin, not the whole 1 km corridor, and no
+    thinner than ASPECT_RANGE allows; without humps, the whole network."""
+    net = hump_files.load_net(CORRIDOR)
+    humps = hump_files.place_humps(net, ["E1"], 100.0, make_profile("sinusoidal", 0.1, 3.7)).humps
+    (nx0, ny0), (nx1, ny1) = net.getBBoxXY()
+    frame = maps.map_frame(net, humps)
+    e1 = np.asarray(net.getEdge("E1").getShape())
+    assert nx0 < frame.x0 < e1[:, 0].min() - maps.MIN_MARGIN_M
+    assert e1[:, 0].max() + maps.MIN_MARGIN_M < frame.x1 < nx1
+    assert maps.ASPECT_RANGE[0] <= frame.aspect <= maps.ASPECT_RANGE[1]
+    whole = maps.map_frame(net, [])
+    assert whole.x0 < nx0 and whole.x1 > nx1 and whole.y0 < ny0 and whole.y1 > ny1
 
 
 def test_direction_weights_and_along():

@@ -239,6 +239,9 @@ def test_zone_by_box_and_by_polygon(tmp_path, capsys):
         capsys, tmp_path, "--net", str(CORRIDOR), "--bbox", "0,-5,500,5", "--spacing-m", "100"
     )
     assert sorted(tuple(r["edges"]) for r in box["streets"]) == [("-E1", "-E0"), ("E0", "E1")]
+    # the corridor's edges have no names: its street is named by the junctions it runs
+    # between (as in network_streets.csv), in both directions
+    assert [r["street"] for r in box["streets"]] == ["(unnamed) J0 - J2"] * 2
     polys = tmp_path / "zones.add.xml"
     polys.write_text(
         '<additional><poly id="west" shape="0,-5 500,-5 500,5 0,5"/>'

@@ -370,7 +370,7 @@ def network_tables(
         ``totals`` (the network, internal edges included in the sums) and ``diversion``
         (what left the humped edges and which edges gained vehicles).
     """
-    from .streets import UNNAMED, street_chains
+    from .streets import street_chains, street_label
 
     normal = [e for e in net.getEdges(withInternal=False)]
     ids = [e.getID() for e in normal]
@@ -402,13 +402,12 @@ def network_tables(
     chains = street_chains(unnamed_humped)
     chain_of = {}
     for chain in chains:
-        first, last = chain[0].getFromNode().getID(), chain[-1].getToNode().getID()
         chain_ids = [e.getID() for e in chain]
         back = [opposite.get(e) for e in reversed(chain_ids)]
         if all(b is not None for b in back) and tuple(back) in chain_of:
             name = chain_of[tuple(back)]  # the opposite direction of a street already seen
         else:
-            name = f"{UNNAMED} {first} - {last}"
+            name = street_label(chain)
         chain_of[tuple(chain_ids)] = name
         for edge_id in chain_ids:
             street_of[edge_id] = name

@@ -78,17 +78,26 @@ def _crossing_speeds(path, crossings, scenario):
 
 
 def _exceedance(path, crossings, scenario):
-    fig, ax = plt.subplots(figsize=(9, 4))
-    if not crossings.empty:
+    """Bars per hump in the order of their ids' numbers (bologna-2 before bologna-10), the
+    figure widened with the number of humps so that every id stays legible."""
+    from .humps import id_sort_key
+
+    humps = sorted(crossings.hump_id.unique(), key=id_sort_key) if not crossings.empty else []
+    fig, ax = plt.subplots(figsize=(min(max(9.0, 0.22 * len(humps) + 2.0), 40.0), 4))
+    if humps:
         rates = crossings.groupby("hump_id")[[f"exceeds_{t}" for t in scenario.thresholds]].mean()
+        rates = rates.loc[humps]
         width = 0.8 / max(len(scenario.thresholds), 1)
         x = np.arange(len(rates))
         for i, name in enumerate(scenario.thresholds):
             ax.bar(x + i * width, 100 * rates[f"exceeds_{name}"], width, label=name)
         ax.set_xticks(
-            x + width * (len(scenario.thresholds) - 1) / 2, rates.index, rotation=45, ha="right"
+            x + width * (len(scenario.thresholds) - 1) / 2, rates.index, rotation=60, ha="right"
         )
+        ax.tick_params(axis="x", labelsize=8)
+        ax.set_xlim(-0.6, len(rates) - 0.4 + width * (len(scenario.thresholds) - 1))
         ax.legend()
+    ax.set_xlabel("hump (id; the maps show where)")
     ax.set_ylabel("crossings exceeding [%]")
     ax.set_title(f"{scenario.name}: comfort exceedances per hump")
     ax.grid(alpha=0.3, axis="y")

@@ -9,7 +9,8 @@ the whole area (:func:`place_streets`), clear of junctions, pedestrian crossings
 Conventions, as in :mod:`humpsim.traffic.humps`: metres, lane positions from the start of the
 lane, humps on the carriageway (lanes passenger cars may use). A street is the edges sharing
 one ``name`` attribute (sumolib ``Edge.getName()``; OpenStreetMap imports copy the way's
-``name`` tag); unnamed edges form one street, "(unnamed)". This module reads files and walks
+``name`` tag); a chain of unnamed edges is named by the junctions it runs between,
+"(unnamed) 1 - 33" (:func:`street_label`). This module reads files and walks
 the network; the one physical quantity, the speed between humps, comes from the driver model
 (:func:`v85_between_humps_kmh`).
 
@@ -53,7 +54,8 @@ if TYPE_CHECKING:  # annotations only: humps imports sumolib (after `import sumo
     from humpsim.drivers import DriverModel
 
 UNNAMED = "(unnamed)"
-"""How tables name the street of edges without a ``name``."""
+"""How tables name the street of edges without a ``name``, before the junctions it runs
+between (:func:`street_label`)."""
 
 SPEED_FACTOR_SD = 0.1
 """Spread [-] of drivers' desired speed around the limit: SUMO's default ``speedDev`` for
@@ -669,7 +671,7 @@ def place_streets(
             plain_nodes=plain,
             keep_clear=keep_clear,
         )
-        street = chain[0].getName() or UNNAMED
+        street = street_label(chain)
         notes += [f"{street}, {_direction(chain)}: {note}" for note in placed.notes]
         humps += placed.humps
         forward = [h for h in placed.humps if h.reverse_of is None]
@@ -691,6 +693,15 @@ def _opposite_chain(chain, by_edges):
             return None
         opposites.append(found[0].getID())
     return by_edges.get(tuple(opposites))
+
+
+def street_label(chain: Sequence[sumolib.net.edge.Edge]) -> str:
+    """How tables name the street of ``chain`` (edges in driving order): the edges' ``name``,
+    or for unnamed edges :data:`UNNAMED` with the ids of the junctions the chain runs between
+    ("(unnamed) 1 - 33"), which netedit finds; the opposite direction of a two-way street is
+    named after the direction seen first."""
+    first, last = chain[0].getFromNode().getID(), chain[-1].getToNode().getID()
+    return chain[0].getName() or f"{UNNAMED} {first} - {last}"
 
 
 def _direction(chain):
@@ -838,7 +849,7 @@ def _place_chain(
         plain_nodes=plain_nodes([chain]),
         keep_clear=keep_clear,
     )
-    street = chain[0].getName() or UNNAMED
+    street = street_label(chain)
     rows = [
         _row(net, street, chain, [h for h in placed.humps if h.reverse_of is None], spacing_m, v85)
     ]
