@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import re
 import shutil
 import signal
 import subprocess
@@ -15,7 +16,7 @@ import pandas as pd
 import pytest
 from scipy import stats
 
-from humpsim.study.report import write_report
+from humpsim.study.report import html_table, write_report
 from humpsim.study.study import StudyError, load_study, run_study
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -239,7 +240,8 @@ def test_report_command_rewrites_the_report(finished):
 
 
 def test_report_in_a_real_browser(finished):
-    """The HTML page in headless Debian chromium: tables and images shown, no console errors."""
+    """The HTML page in headless Debian chromium at 1400 px: tables and images shown, no
+    console errors, nothing wider than the window, headers in words, no 1e+04 numbers."""
     chromium, driver_path = shutil.which("chromium"), shutil.which("chromedriver")
     if not (chromium and driver_path):
         pytest.skip(
@@ -267,10 +269,23 @@ def test_report_in_a_real_browser(finished):
     options.set_capability("goog:loggingPrefs", {"browser": "ALL"})
     browser = webdriver.Chrome(service=Service(driver_path), options=options)
     try:
+        browser.set_window_size(1400, 1000)
         browser.get(page.as_uri())
         tables = browser.find_elements("css selector", "table")
         assert len(tables) >= 4
         assert all(t.is_displayed() for t in tables)
+        width = browser.execute_script("return window.innerWidth")
+        assert 1300 < width <= 1400
+        assert browser.execute_script("return document.documentElement.scrollWidth") <= width
+        headers = [h.text for h in browser.find_elements("css selector", "th")]
+        # no identifiers (v85_midway_speed_kmh_high, shares_rank), only the threshold's name
+        raw = [h for h in headers if "_" in h.replace("brrc_0.5g", "") or not h.strip()]
+        assert headers and not raw
+        assert "85th-percentile speed midway between humps [km/h]" in [
+            " ".join(h.split()) for h in headers
+        ]
+        cells = " ".join(t.text for t in tables)
+        assert not re.search(r"\de[+-]?\d", cells)
         loaded = browser.execute_script(
             "return Array.from(document.images).map(i => i.complete && i.naturalWidth > 0)"
         )
@@ -280,6 +295,44 @@ def test_report_in_a_real_browser(finished):
         assert "Ranking" in browser.find_element("tag name", "body").text
     finally:
         browser.quit()
+
+
+def test_report_tables_are_written_for_people():
+    """Headers in words with units; counts whole with thousands separated, shares in
+    percent, intervals below their mean, tiny p-values as such: never 1.234e+04."""
+    frame = pd.DataFrame(
+        {
+            "design": ["a"],
+            "crossings": [12345.4],
+            "exceedance_rate_brrc_0.5g": [(0.157, 0.1, 0.2)],
+            "v85_midway_speed_kmh": [36.7736],
+            "p_value": [1.2e-5],
+            "passenger:exceedance_rate_at_design_speed": [0.5],
+            "feasible": [True],
+        }
+    )
+    page = html_table(frame, ranking={"design_speed_kmh": 30, "threshold": "brrc_0.5g"})
+    cells = re.findall(r"<td[^>]*>(.*?)</td>", page)
+    assert cells == [
+        "a",
+        "12,345",
+        '15.7<br><span class="ci">[10.0, 20.0]</span>',
+        "36.8",
+        "&lt; 0.001",
+        "50.0",
+        "yes",
+    ]
+    headers = re.findall(r"<th(?: [^>]*)?>(.*?)</th>", page)
+    assert headers == [
+        "design",
+        "hump crossings in the run",
+        "crossings exceeding brrc_0.5g [%]",
+        "85th-percentile speed midway between humps [km/h]",
+        "p (paired t test)",
+        "passenger: crossings at or below 30 km/h exceeding brrc_0.5g [%]",
+        "feasible",
+    ]
+    assert page.startswith('<div class="wide">')  # scrolls within its box, not the page
 
 
 @pytest.mark.slow

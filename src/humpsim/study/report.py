@@ -15,6 +15,8 @@ import base64
 import html
 import io
 import itertools
+import math
+import re
 from collections.abc import Iterable
 from datetime import UTC, datetime
 from pathlib import Path
@@ -26,7 +28,14 @@ from .. import ride
 from ..profiles import make_profile
 from ..vehicles import get_vehicle
 from . import statistics
-from .measures import CORRIDOR_METRICS, metric_bounds, run_metrics
+from .measures import (
+    CORRIDOR_METRICS,
+    EXCEEDANCE_PREFIX,
+    FLEET_METRICS,
+    SHARE,
+    metric_bounds,
+    run_metrics,
+)
 from .study import DEFAULT_CONFIDENCE, FIXED_SEEDS, STOPPED, read_json, run_error, run_status
 
 FACTORS = ["design", "placement", "demand", "mix", "driver"]
@@ -364,8 +373,8 @@ def _figure_png(fig) -> str:
     import matplotlib.pyplot as plt
 
     buffer = io.BytesIO()
-    fig.tight_layout()
-    fig.savefig(buffer, format="png", dpi=100)
+    # cropped to what the figure draws: no label or legend cut off at its edge
+    fig.savefig(buffer, format="png", dpi=100, bbox_inches="tight", pad_inches=0.1)
     plt.close(fig)
     return base64.b64encode(buffer.getvalue()).decode()
 
@@ -409,8 +418,9 @@ def speed_versus_spacing(summary, ranking):
         ax.set_ylim(bottom=0)
         ax.grid(alpha=0.3)
     confidence = summary.confidence.iloc[0]
-    axes[0].set_ylabel(f"speed [km/h] (bars: {confidence:.0%} interval over runs)")
-    axes[1].legend(fontsize=8)
+    axes[0].set_ylabel("speed [km/h]")
+    fig.suptitle(f"bars: {confidence:.0%} confidence interval of the mean over runs", fontsize=9)
+    axes[1].legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.02, 1.0))
     return fig
 
 
@@ -424,7 +434,9 @@ def exceedance_by_class(summary, ranking):
         return None
     table = rates.groupby(["design", "ride_class"])["mean"].mean().unstack()
     fig, ax = plt.subplots(figsize=(9, 4))
-    (100 * table).plot.bar(ax=ax, rot=0)
+    (100 * table).plot.bar(ax=ax, rot=0 if len(table) <= 4 else 30)
+    ax.legend(title="ride class", fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0))
+    ax.set_xlabel("design")
     ax.set_ylabel(f"crossings exceeding {ranking['threshold']} [%]")
     ax.set_title("Exceedance rate per design and ride class (all placements and traffic)")
     ax.grid(alpha=0.3, axis="y")
@@ -475,6 +487,7 @@ def _plots(summary, ranking) -> dict[str, str]:
     for title, figure in FIGURES.items():
         fig = figure(summary, ranking) if len(summary) else None
         if fig is not None:
+            fig.tight_layout()
             pngs[title] = _figure_png(fig)
     return pngs
 
@@ -498,21 +511,12 @@ def _network_maps(out_dir, runs) -> dict[str, str]:
     return pngs
 
 
-def _interval_text(mean, low, high):
-    """'mean [low, high]', or the mean alone without an interval (one run)."""
-    if np.isnan(mean):
-        return "-"
-    return f"{mean:.3g}" + ("" if np.isnan(low) else f" [{low:.3g}, {high:.3g}]")
-
-
 def _with_ci(summary, metrics, index=FACTORS, ride_class="all"):
-    """Wide table of 'mean [low, high]' strings per configuration."""
+    """Wide table of (mean, low, high) cells per configuration (:func:`_cell` writes them)."""
     rows = summary[summary.metric.isin(metrics)]
     rows = rows[rows.ride_class == ride_class] if ride_class else rows[rows.ride_class != "all"]
-    rows = rows.assign(
-        text=[_interval_text(*v) for v in zip(rows["mean"], rows.ci_low, rows.ci_high)]
-    )
-    wide = rows.pivot_table(index=index, columns="metric", values="text", aggfunc="first")
+    rows = rows.assign(interval=list(zip(rows["mean"], rows.ci_low, rows.ci_high)))
+    wide = rows.pivot_table(index=index, columns="metric", values="interval", aggfunc="first")
     wide = wide[[m for m in metrics if m in wide]].reset_index()
     wide.columns.name = None
     return wide
@@ -552,16 +556,203 @@ def write_report(out_dir: str | Path) -> Path:
     return path
 
 
-def _html(study, tables, pngs, ranking, confidence) -> str:
-    def table(frame):
-        return frame.to_html(
-            index=False, float_format=lambda v: f"{v:.4g}", na_rep="-", border=0, classes="t"
-        )
+# --- the page: what people read ------------------------------------------------------
+# The CSV and Parquet tables keep their machine names and shares in [0, 1]; the page names
+# every column in words with its unit, gives shares in percent (as the plots do), and writes
+# numbers to the precision their unit needs, never in scientific notation.
 
+COLUMN_LABELS = {
+    "rank": "rank",
+    "design": "design",
+    "placement": "placement",
+    "demand": "demand",
+    "mix": "vehicle mix",
+    "driver": "driver variant",
+    "ride_class": "ride class",
+    "runs": "runs",
+    "seeds": "seeds (runs both made)",
+    "seed": "seed",
+    "status": "replications",
+    "measure": "measure",
+    "a": "alternative a",
+    "b": "alternative b",
+    "p_value": "p (paired t test)",
+    "p_holm": "p, Holm-adjusted",
+    "significant": "significant",
+    "profile": "profile",
+    "key": "run",
+    "error": "error",
+}
+"""Page headers of the report's columns that are not metrics."""
+
+DECIMALS = {"km/h": 1, "s": 1, "g": 3, "%": 1, "m": 0, "veh": 0}
+"""Decimals a number of each unit is written with on the page."""
+
+COUNTS = {"crossings", "runs", "seeds", "seed"}
+"""Columns that count things: whole numbers (means over runs rounded), with thousands
+separated."""
+
+
+def column_label(name: str, ranking: dict | None = None) -> str:
+    """A column's header as people read it, its unit in brackets: the metric's description
+    (:mod:`humpsim.study.measures`) with shares in [%], ``<ride class>:<metric>`` as
+    "<ride class>: ...", ``peak_accel_g_at_<v>_kmh`` as the peak acceleration at that
+    speed; given the study's ``ranking``, the exceedance rate at the design speed with that
+    speed and threshold."""
+    if name in COLUMN_LABELS:
+        return COLUMN_LABELS[name]
+    ride_class, _, metric = name.rpartition(":")
+    if ride_class:
+        return f"{ride_class}: {column_label(metric, ranking)}"
+    if name == "exceedance_rate_at_design_speed" and ranking:
+        return (
+            f"crossings at or below {ranking['design_speed_kmh']:g} km/h exceeding "
+            f"{ranking['threshold']} [%]"
+        )
+    known = FLEET_METRICS | CORRIDOR_METRICS
+    if name in known:
+        text, bounds = known[name]
+        return f"{text} [%]" if bounds == SHARE else text
+    if name.startswith(EXCEEDANCE_PREFIX):
+        return f"crossings exceeding {name.removeprefix(EXCEEDANCE_PREFIX)} [%]"
+    speed = re.fullmatch(r"peak_accel_g_at_([\d.]+)_kmh", name)
+    if speed:
+        return f"peak acceleration at {speed.group(1)} km/h [g]"
+    return name.replace("_", " ")
+
+
+def _unit(label: str) -> str | None:
+    found = re.search(r"\[([^\]]+)\]$", label)
+    return found.group(1) if found else None
+
+
+def _number(value, unit: str | None, count: bool = False) -> str:
+    """``value`` for the page: shares (unit %) times 100, the decimals of :data:`DECIMALS`,
+    counts whole with thousands separated, else 3 significant digits; never 1e+04."""
+    if value is None or (isinstance(value, float) and math.isnan(value)):
+        return "&ndash;"
+    value = float(value) * (100.0 if unit == "%" else 1.0)
+    if count:
+        decimals = 0
+    elif unit in DECIMALS:
+        decimals = DECIMALS[unit]
+    else:
+        decimals = 0 if value == 0 else max(0, min(6, 2 - math.floor(math.log10(abs(value)))))
+    return f"{value:,.{decimals}f}".replace("-", "&minus;")
+
+
+def _cell(name: str, value, unit: str | None) -> str:
+    """One table cell's HTML: an interval (mean, low, high) as the mean over its bracket,
+    p-values to 3 decimals (below 0.001 as such), yes/no, numbers by :func:`_number`, text
+    escaped (metric names in words)."""
+    count = name in COUNTS
+    if isinstance(value, tuple):
+        mean, low, high = value
+        text = _number(mean, unit, count)
+        if not math.isnan(low):
+            text += (
+                f'<br><span class="ci">[{_number(low, unit, count)}, '
+                f"{_number(high, unit, count)}]</span>"
+            )
+        return text
+    if isinstance(value, bool | np.bool_):
+        return "yes" if value else "no"
+    if name in ("p_value", "p_holm") and isinstance(value, float | np.floating):
+        return "&ndash;" if np.isnan(value) else "&lt; 0.001" if value < 0.001 else f"{value:.3f}"
+    if isinstance(value, int | float | np.integer | np.floating):
+        return _number(value, unit, count)
+    if name == "measure":
+        return html.escape(column_label(str(value)))
+    return html.escape(str(value))
+
+
+def html_table(
+    frame: pd.DataFrame, labels: dict[str, str] | None = None, ranking: dict | None = None
+) -> str:
+    """``frame`` as an HTML table in a box that scrolls sideways if the page is narrower:
+    headers :func:`column_label` (or ``labels``), cells :func:`_cell`; text columns left
+    (long text wraps), numbers right."""
+    labels = {
+        name: (labels or {}).get(name) or column_label(name, ranking) for name in frame.columns
+    }
+
+    def kind(name):
+        if frame.empty or name == "rank" or not frame[name].map(lambda v: isinstance(v, str)).all():
+            return ""
+        return ' class="long"' if frame[name].str.len().max() > 40 else ' class="text"'
+
+    kinds = {name: kind(name) for name in frame.columns}
+    head = "".join(f"<th{kinds[name]}>{html.escape(labels[name])}</th>" for name in frame.columns)
+    rows = []
+    for record in frame.itertuples(index=False):
+        cells = [
+            f"<td{kinds[name]}>{_cell(name, value, _unit(labels[name]))}</td>"
+            for name, value in zip(frame.columns, record)
+        ]
+        rows.append("<tr>" + "".join(cells) + "</tr>")
+    return (
+        f'<div class="wide"><table class="t"><thead><tr>{head}</tr></thead><tbody>'
+        + "\n".join(rows)
+        + "</tbody></table></div>"
+    )
+
+
+def _ranking_view(ranked: pd.DataFrame, ranking: dict) -> tuple[pd.DataFrame, dict]:
+    """The ranking as people read it: "1 (shared)" for a shared rank, the interval of the
+    ranking measure in its cell, the comfort column named after the design speed."""
+    view = ranked.copy()
+    view["rank"] = [
+        "not ranked" if np.isnan(r) else f"{r:.0f}" + (" (shared)" if shared else "")
+        for r, shared in zip(view["rank"], view.shares_rank)
+    ]
+    view[RANKING_MEASURE] = list(
+        zip(
+            view[RANKING_MEASURE],
+            view.pop(f"{RANKING_MEASURE}_low"),
+            view.pop(f"{RANKING_MEASURE}_high"),
+        )
+    )
+    view = view.drop(columns="shares_rank")
+    speed = ranking["design_speed_kmh"]
+    labels = {
+        f"peak_accel_g_at_{speed:g}_kmh": f"{ranking['ride_class']}: peak acceleration at the "
+        f"rated occupants at {speed:g} km/h [g]",
+        "feasible": f"comfortable enough to rank (at most {ranking_limit_g(ranking):.3f} g)",
+    }
+    return view, labels
+
+
+def _differences_view(differences: pd.DataFrame) -> tuple[pd.DataFrame, dict]:
+    view = differences.copy()
+    view["mean_difference"] = list(
+        zip(view.mean_difference, view.pop("ci_low"), view.pop("ci_high"))
+    )
+    return view, {"mean_difference": f"a minus b: {column_label(RANKING_MEASURE)}"}
+
+
+def _replications_view(replications: pd.DataFrame, rule: dict | None) -> tuple[pd.DataFrame, dict]:
+    if not rule or "mean" not in replications:
+        return replications, {}
+    unit = _unit(column_label(rule["measure"]))
+    units = f" [{unit}]" if unit else ""
+    return replications, {
+        "mean": f"mean of the measure{units}",
+        "half_width": f"half-width of its interval{units}",
+        "asked": f"half-width asked{units}",
+    }
+
+
+def _html(study, tables, pngs, ranking, confidence) -> str:
     runs, summary, curves = tables["runs"], tables["summary"], tables["designs"]
     replications, differences = tables["replications"], tables["differences"]
     done = int((runs.status == "done").sum()) if len(runs) else 0
     failed = runs[runs.status == "failed"] if len(runs) else runs
+    # Traffic conditions every run shares are said once, not repeated in every row.
+    same = {f: runs[f].iloc[0] for f in TRAFFIC if len(runs) and runs[f].nunique() == 1}
+
+    def table(frame, labels=None):
+        return html_table(frame.drop(columns=[c for c in same if c in frame]), labels, ranking)
+
     fleet_metrics = [
         "crossings",
         "mean_crossing_speed_kmh",
@@ -577,46 +768,60 @@ def _html(study, tables, pngs, ranking, confidence) -> str:
         ride_class=None,
     )
     rule = study.get("replications")
+    measure = html.escape(column_label(RANKING_MEASURE))
     if rule:
         open_ = replications[replications.status != statistics.CONVERGED]
+        unit = _unit(column_label(rule["measure"])) or ""
         replication_text = (
             f"Each configuration ran {rule['min_runs']} seeds, then more until the "
-            f"{confidence:.0%} interval of {rule['measure']} was within &plusmn; "
-            f"{rule['half_width']:g} (at most {rule['max_runs']} runs; FHWA Traffic Analysis "
-            f"Toolbox vol. III, appendix B). {len(replications) - len(open_)} of "
-            f"{len(replications)} configurations reached that precision"
+            f"{confidence:.0%} interval of the measure, "
+            f"{html.escape(column_label(rule['measure']))}, was within &plusmn; "
+            f"{rule['half_width']:g} {html.escape(unit)} (at most {rule['max_runs']} runs; "
+            f"FHWA Traffic Analysis Toolbox vol. III, appendix B). "
+            f"{len(replications) - len(open_)} of {len(replications)} configurations reached "
+            "that precision"
             + (f"; not: {len(open_)} (listed with their status)." if len(open_) else ".")
         )
     else:
         replication_text = (
             "Every configuration ran the seeds given (no [replications] rule in the study)."
         )
+    traffic_text = (
+        "Every run has the same "
+        + ", ".join(f"{COLUMN_LABELS[f]} ({html.escape(str(v))})" for f, v in same.items())
+        + "; the tables leave those columns out. "
+        if same
+        else ""
+    )
     significant = int(differences.significant.sum()) if len(differences) else 0
+    ranked, ranked_labels = _ranking_view(tables["ranking"], ranking)
     sections = [
         f"<h1>Study {html.escape(study['name'])}</h1>",
         f"<p>{done} of {len(runs)} runs complete, {len(failed)} failed. Written "
-        f"{datetime.now(UTC):%Y-%m-%d %H:%M} UTC. Values are means over runs (one value per "
-        f"run and seed) with their {confidence:.0%} confidence intervals in brackets: "
-        "Student t over the per-run values, clipped to what the quantity can take (speeds "
-        "and counts from 0, shares within 0 to 1).</p>",
+        f"{datetime.now(UTC):%Y-%m-%d %H:%M} UTC. {traffic_text}Values are means over runs "
+        f"(one value per run and seed) with their {confidence:.0%} confidence intervals in "
+        "brackets below them: Student t over the per-run values, clipped to what the "
+        "quantity can take (speeds and counts from 0, shares from 0 to 100 %). Shares are "
+        "in percent, as in the plots; the CSV and Parquet tables beside this page keep the "
+        "column names of the program and shares from 0 to 1.</p>",
         "<h2>Replications</h2>",
         f"<p>{replication_text}</p>",
-        table(replications),
+        table(*_replications_view(replications, rule)),
         "<h2>Ranking</h2>",
         f"<p>{html.escape(criterion_text(ranking, confidence))}</p>",
-        table(tables["ranking"]),
+        table(ranked, ranked_labels),
         "<h2>Differences between alternatives</h2>",
-        f"<p>{significant} of {len(differences)} differences significant. Each row: "
-        f"{RANKING_MEASURE} of a minus that of b, mean over the seeds both ran, its "
-        f"{confidence:.0%} interval (each difference on its own) and the paired t test's p, "
-        "Holm-adjusted for the comparisons under the same traffic condition.</p>",
-        table(differences),
+        f"<p>{significant} of {len(differences)} differences significant. Each row: the "
+        f"{measure} of a minus that of b, mean over the seeds both ran, its {confidence:.0%} "
+        "interval (each difference on its own) and the paired t test's p, Holm-adjusted for "
+        "the comparisons under the same traffic condition.</p>",
+        table(*_differences_view(differences)),
         "<h2>Per configuration (all vehicles, corridor)</h2>",
         table(_with_ci(summary, fleet_metrics)),
         "<h2>Exceedance rates per ride class</h2>",
         table(by_class),
         "<h2>Designs at and above the design speed (rated occupants, constant speed)</h2>",
-        table(curves),
+        table(curves, {"design": "design"}),
     ]
     for title, png in pngs.items():
         sections += [
@@ -626,10 +831,19 @@ def _html(study, tables, pngs, ranking, confidence) -> str:
     if len(failed):
         sections += ["<h2>Failed runs</h2>", table(failed[["key", *FACTORS, "seed", "error"]])]
     style = (
-        "body{font-family:sans-serif;margin:2em;max-width:80em}"
-        "table.t{border-collapse:collapse;font-size:0.85em;margin-bottom:1em}"
-        "table.t td,table.t th{border-bottom:1px solid #ccc;padding:2px 8px;"
-        "text-align:right}img{max-width:100%}"
+        "body{font-family:sans-serif;margin:2em auto;max-width:80em;padding:0 1.5em;"
+        "line-height:1.4}"
+        "p{max-width:60em}"
+        ".wide{max-width:100%;overflow-x:auto;margin-bottom:1.2em}"
+        "table.t{border-collapse:collapse;font-size:0.85em}"
+        "table.t td,table.t th{border-bottom:1px solid #ccc;padding:3px 8px;"
+        "text-align:right;vertical-align:top}"
+        "table.t th{vertical-align:bottom;max-width:10em;font-weight:600}"
+        "table.t td{white-space:nowrap}"
+        "table.t .text,table.t .long{text-align:left}"
+        "table.t td.long{white-space:normal;min-width:20em}"
+        ".ci{color:#555;font-size:0.9em}"
+        "img{max-width:100%;height:auto}"
     )
     return (
         '<!DOCTYPE html><html lang="en"><head><meta charset="utf-8">'
