@@ -21,7 +21,6 @@ from humpsim.traffic.humps import (
     HumpFileError,
     check_command,
     check_humps,
-    id_sort_key,
     load_net,
     place_command,
     place_humps,
@@ -103,17 +102,6 @@ def test_placement_rejects_a_broken_chain(net):
         place_humps(net, ["E1", "-E1"], 100.0, HUMP)  # the corridor has no U-turns
     with pytest.raises(ValueError, match="'E9' is not in the network"):
         place_humps(net, ["E0", "E9"], 100.0, HUMP)
-
-
-def test_hump_ids_sort_by_their_numbers():
-    ids = ["bologna-10", "bologna-2", "bologna-1@reverse", "bologna-1", "bus-1"]
-    assert sorted(ids, key=id_sort_key) == [
-        "bologna-1",
-        "bologna-1@reverse",
-        "bologna-2",
-        "bologna-10",
-        "bus-1",
-    ]
 
 
 def test_write_read_round_trip(net, tmp_path):

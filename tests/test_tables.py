@@ -1,4 +1,5 @@
-"""tables.write_csv writes what pandas' own CSV writer writes with float_format="%.6g"."""
+"""tables.write_csv writes what pandas' own CSV writer writes with float_format="%.6g";
+tables.natural_key orders labels by their numbers."""
 
 from __future__ import annotations
 
@@ -6,7 +7,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from humpsim.tables import write_csv
+from humpsim.tables import natural_key, write_csv
 
 
 def awkward_table() -> pd.DataFrame:
@@ -48,3 +49,16 @@ def test_write_csv_refuses_columns_it_cannot_write_as_pandas_does(tmp_path):
     frame = pd.DataFrame({"when": pd.to_datetime(["2026-12-15"])})
     with pytest.raises(TypeError, match="when"):
         write_csv(frame, tmp_path / "t.csv")
+
+
+def test_labels_sort_by_their_numbers():
+    ids = ["bologna-10", "bologna-2", "bologna-1@reverse", "bologna-1", "bus-1"]
+    assert sorted(ids, key=natural_key) == [
+        "bologna-1",
+        "bologna-1@reverse",
+        "bologna-2",
+        "bologna-10",
+        "bus-1",
+    ]
+    spacings = ["spacing 120 m", "spacing 80 m", "spacing 200 m"]
+    assert sorted(spacings, key=natural_key) == ["spacing 80 m", "spacing 120 m", "spacing 200 m"]

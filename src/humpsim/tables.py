@@ -1,8 +1,9 @@
-"""Tables written as CSV files: the one way humpsim writes them."""
+"""Tables written as CSV files: the one way humpsim writes them; the order labels are listed in."""
 
 from __future__ import annotations
 
 import csv
+import re
 from pathlib import Path
 
 import numpy as np
@@ -33,3 +34,10 @@ def write_csv(frame: pd.DataFrame, path: str | Path, significant_digits: int = 6
         writer = csv.writer(file, lineterminator="\n")
         writer.writerow(list(frame.columns))
         writer.writerows(zip(*columns))
+
+
+def natural_key(label: str) -> tuple:
+    """Sort key of labels with numbers in them, the numbers by value: bologna-2 before
+    bologna-10 (and ``bologna-2@reverse`` right after bologna-2), spacing 80 m before
+    spacing 120 m."""
+    return tuple(int(part) if part.isdigit() else part for part in re.split(r"(\d+)", label))

@@ -26,6 +26,7 @@ import pandas as pd
 
 from .. import ride
 from ..profiles import make_profile
+from ..tables import natural_key
 from ..vehicles import get_vehicle
 from . import statistics
 from .measures import (
@@ -369,12 +370,12 @@ def design_curves(out_dir: Path, ranking: dict, keys: Iterable[str]) -> pd.DataF
 # has nothing to show in it; FIGURES lists them in the order of the page.
 
 
-def _figure_png(fig) -> str:
+def _figure_png(fig, dpi: int = 100) -> str:
     import matplotlib.pyplot as plt
 
     buffer = io.BytesIO()
     # cropped to what the figure draws: no label or legend cut off at its edge
-    fig.savefig(buffer, format="png", dpi=100, bbox_inches="tight", pad_inches=0.1)
+    fig.savefig(buffer, format="png", dpi=dpi, bbox_inches="tight", pad_inches=0.1)
     plt.close(fig)
     return base64.b64encode(buffer.getvalue()).decode()
 
@@ -497,17 +498,19 @@ def _plots(summary, ranking) -> dict[str, str]:
 
 def _network_maps(out_dir, runs) -> dict[str, str]:
     """The change in vehicles per edge of the first complete run of each design and placement
-    (humpsim.traffic.maps)."""
+    (humpsim.traffic.maps), in the natural order of their names (spacing 80 m before 120 m);
+    at 120 dpi, so that the hump labels read at the page's width."""
     from ..traffic.maps import result_map_figure
 
     done = runs[runs.status == "done"] if len(runs) else runs
+    groups = dict(list(done.groupby(["design", "placement"]))) if len(done) else {}
     pngs = {}
-    for (design, placement), group in done.groupby(["design", "placement"], sort=True):
-        result = out_dir / "runs" / group.key.iloc[0] / "result"
+    for design, placement in sorted(groups, key=lambda k: tuple(natural_key(str(p)) for p in k)):
+        result = out_dir / "runs" / groups[design, placement].key.iloc[0] / "result"
         if not (result / "network_edges.csv").is_file():
             continue  # run by a humpsim without network outputs
         title = f"Change in vehicles per edge: {design}, {placement}"
-        pngs[title] = _figure_png(result_map_figure(result, "change_vehicles", title))
+        pngs[title] = _figure_png(result_map_figure(result, "change_vehicles", title), dpi=120)
     return pngs
 
 
@@ -750,8 +753,15 @@ def _html(study, tables, pngs, ranking, confidence) -> str:
     # Traffic conditions every run shares are said once, not repeated in every row.
     same = {f: runs[f].iloc[0] for f in TRAFFIC if len(runs) and runs[f].nunique() == 1}
 
-    def table(frame, labels=None):
-        return html_table(frame.drop(columns=[c for c in same if c in frame]), labels, ranking)
+    def table(frame, labels=None, ordered=True):
+        """The page's table of ``frame``: without the columns every run shares, its rows in
+        the natural order of their labels (spacing 80 m before 120 m) unless ``ordered``
+        is False (the ranking keeps its order)."""
+        frame = frame.drop(columns=[c for c in same if c in frame])
+        keys = [c for c in [*FACTORS, "ride_class", "a", "b"] if c in frame]
+        if ordered and keys and len(frame):
+            frame = frame.sort_values(keys, key=lambda labels: labels.astype(str).map(natural_key))
+        return html_table(frame, labels, ranking)
 
     fleet_metrics = [
         "crossings",
@@ -809,7 +819,7 @@ def _html(study, tables, pngs, ranking, confidence) -> str:
         table(*_replications_view(replications, rule)),
         "<h2>Ranking</h2>",
         f"<p>{html.escape(criterion_text(ranking, confidence))}</p>",
-        table(ranked, ranked_labels),
+        table(ranked, ranked_labels, ordered=False),
         "<h2>Differences between alternatives</h2>",
         f"<p>{significant} of {len(differences)} differences significant. Each row: the "
         f"{measure} of a minus that of b, mean over the seeds both ran, its {confidence:.0%} "

@@ -61,7 +61,6 @@ from __future__ import annotations
 
 import math
 import os
-import re
 import tempfile
 import xml.etree.ElementTree as ET
 from collections.abc import Collection, Iterable, Iterator, Mapping, Sequence
@@ -108,12 +107,6 @@ _ROOT_ATTRIBUTES = {
     "xmlns:xsi": "http://www.w3.org/2001/XMLSchema-instance",
     "xsi:noNamespaceSchemaLocation": "http://sumo.dlr.de/xsd/additional_file.xsd",
 }
-
-
-def id_sort_key(hump_id: str) -> tuple:
-    """Sort key of hump ids that orders their numbers by value: bologna-2 before bologna-10,
-    and ``<id>@reverse`` right after ``<id>``."""
-    return tuple(int(part) if part.isdigit() else part for part in re.split(r"(\d+)", hump_id))
 
 
 class HumpFileError(ValueError):

@@ -237,7 +237,8 @@ def map_figure(
 
     # The frame in inches: the map at its own aspect, the colour bar beside it at its height.
     left_in, right_in = 0.75, (1.25 if shown.any() else 0.25)
-    bottom_in, top_in = 0.4 + 0.14 * len(caption), 0.4
+    caption_in = 0.05 + 0.14 * len(caption)  # the caption's lines at the bottom
+    bottom_in, top_in = caption_in + 0.55, 0.4  # then the scale bar's row and tick labels
     height_in = MAP_WIDTH_IN * frame.aspect
     fig_w, fig_h = left_in + MAP_WIDTH_IN + right_in, bottom_in + height_in + top_in
     fig = plt.figure(figsize=(fig_w, fig_h))
@@ -245,7 +246,7 @@ def map_figure(
     ax.set_xlim(frame.x0, frame.x1)
     ax.set_ylim(frame.y0, frame.y1)
     ax.set_aspect("equal")
-    ax.tick_params(labelsize=7)
+    ax.tick_params(labelsize=8)
     ax.set_title(title, fontsize=10)
 
     ax.add_collection(
@@ -303,22 +304,24 @@ def map_figure(
                 path_effects=[patheffects.withStroke(linewidth=2.0, foreground="white")],
             )
 
+    # the scale bar under the map's right end, above the caption: it hides no street
     length_m = _nice_length_m((frame.x1 - frame.x0) / 5)
     scale_bar = AnchoredSizeBar(
         ax.transData,
         length_m,
         f"{length_m:g} m",
-        loc="lower left",
-        pad=0.3,
-        borderpad=0.5,
-        sep=3,
-        frameon=True,
-        size_vertical=1.5 * frame.m_per_pt,
-        fontproperties={"size": 7},
+        loc="lower right",
+        bbox_to_anchor=((left_in + MAP_WIDTH_IN) / fig_w, (caption_in + 0.05) / fig_h),
+        bbox_transform=fig.transFigure,
+        pad=0.1,
+        borderpad=0.0,
+        sep=2,
+        frameon=False,
+        size_vertical=2.0 * frame.m_per_pt,
+        fontproperties={"size": 7.5},
     )
-    scale_bar.patch.set_alpha(0.8)
     ax.add_artist(scale_bar)
-    fig.text(0.1 / fig_w, 0.05 / fig_h, "\n".join(caption), fontsize=7, va="bottom", color="0.25")
+    fig.text(0.1 / fig_w, 0.05 / fig_h, "\n".join(caption), fontsize=7.5, va="bottom", color="0.25")
     return fig
 
 

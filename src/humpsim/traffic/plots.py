@@ -11,6 +11,8 @@ matplotlib.use("Agg")  # files only; no display on servers and CI
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from ..tables import natural_key  # noqa: E402
+
 if TYPE_CHECKING:  # annotations only
     import pandas as pd
 
@@ -80,9 +82,7 @@ def _crossing_speeds(path, crossings, scenario):
 def _exceedance(path, crossings, scenario):
     """Bars per hump in the order of their ids' numbers (bologna-2 before bologna-10), the
     figure widened with the number of humps so that every id stays legible."""
-    from .humps import id_sort_key
-
-    humps = sorted(crossings.hump_id.unique(), key=id_sort_key) if not crossings.empty else []
+    humps = sorted(crossings.hump_id.unique(), key=natural_key) if not crossings.empty else []
     fig, ax = plt.subplots(figsize=(min(max(9.0, 0.22 * len(humps) + 2.0), 40.0), 4))
     if humps:
         rates = crossings.groupby("hump_id")[[f"exceeds_{t}" for t in scenario.thresholds]].mean()
