@@ -231,8 +231,9 @@ def map_figure(
     caption = [
         "Humps: black ticks across their lane, labelled with their id"
         + (f" without the prefix '{prefix}'" if prefix else "")
-        + "; a hump built in both directions carries one label.",
-        "Each direction of a street is drawn on its right-hand side. Axes: network coordinates.",
+        + "; a hump built in both directions carries one label."
+    ] * bool(humps) + [
+        "Each direction of a street is drawn on its right-hand side. Axes: network coordinates."
     ]
 
     # The frame in inches: the map at its own aspect, the colour bar beside it at its height.
