@@ -854,6 +854,10 @@ def _html(study, tables, pngs, ranking, confidence) -> str:
         "table.t td.long{white-space:normal;min-width:20em}"
         ".ci{color:#555;font-size:0.9em}"
         "img{max-width:100%;height:auto}"
+        # on paper a wide table cannot scroll: smaller type instead, figures kept whole
+        "@media print{body{margin:0;padding:0;max-width:none}.wide{overflow:visible}"
+        "table.t{font-size:0.6em}table.t td,table.t th{padding:2px 4px}"
+        "h2{break-after:avoid}img,tr{break-inside:avoid}}"
     )
     return (
         '<!DOCTYPE html><html lang="en"><head><meta charset="utf-8">'
