@@ -34,7 +34,7 @@ def write_run_plots(
 
 def _save(fig, path):
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    fig.savefig(path, dpi=110, bbox_inches="tight")  # a long title or tick label not cut off
     plt.close(fig)
     return path
 
