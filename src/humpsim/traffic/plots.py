@@ -11,6 +11,8 @@ matplotlib.use("Agg")  # files only; no display on servers and CI
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from ..tables import natural_key  # noqa: E402
+
 if TYPE_CHECKING:  # annotations only
     import pandas as pd
 
@@ -32,7 +34,7 @@ def write_run_plots(
 
 def _save(fig, path):
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    fig.savefig(path, dpi=110, bbox_inches="tight")  # a long title or tick label not cut off
     plt.close(fig)
     return path
 
@@ -78,17 +80,24 @@ def _crossing_speeds(path, crossings, scenario):
 
 
 def _exceedance(path, crossings, scenario):
-    fig, ax = plt.subplots(figsize=(9, 4))
-    if not crossings.empty:
+    """Bars per hump in the order of their ids' numbers (bologna-2 before bologna-10), the
+    figure widened with the number of humps so that every id stays legible."""
+    humps = sorted(crossings.hump_id.unique(), key=natural_key) if not crossings.empty else []
+    fig, ax = plt.subplots(figsize=(min(max(9.0, 0.22 * len(humps) + 2.0), 40.0), 4))
+    if humps:
         rates = crossings.groupby("hump_id")[[f"exceeds_{t}" for t in scenario.thresholds]].mean()
+        rates = rates.loc[humps]
         width = 0.8 / max(len(scenario.thresholds), 1)
         x = np.arange(len(rates))
         for i, name in enumerate(scenario.thresholds):
             ax.bar(x + i * width, 100 * rates[f"exceeds_{name}"], width, label=name)
         ax.set_xticks(
-            x + width * (len(scenario.thresholds) - 1) / 2, rates.index, rotation=45, ha="right"
+            x + width * (len(scenario.thresholds) - 1) / 2, rates.index, rotation=60, ha="right"
         )
+        ax.tick_params(axis="x", labelsize=8)
+        ax.set_xlim(-0.6, len(rates) - 0.4 + width * (len(scenario.thresholds) - 1))
         ax.legend()
+    ax.set_xlabel("hump (id; the maps show where)")
     ax.set_ylabel("crossings exceeding [%]")
     ax.set_title(f"{scenario.name}: comfort exceedances per hump")
     ax.grid(alpha=0.3, axis="y")
