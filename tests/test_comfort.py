@@ -313,10 +313,12 @@ def test_comfort_band_vectorised():
 def test_thresholds_are_sourced_data_with_a_measurement_position():
     from humpsim import ride
 
-    for entry in comfort.THRESHOLDS.values():
-        assert set(entry) == {"metric", "value", "unit", "measured_on", "source"}
-        assert entry["source"] and entry["measured_on"]
-        assert entry["metric"] in ride.OCCUPANT_METRICS  # taken as rated_<metric>
-    assert comfort.THRESHOLDS["brrc_0.5g"]["value"] == 0.5
+    for name, threshold in comfort.THRESHOLDS.items():
+        assert threshold.name == name
+        assert threshold.source and threshold.measured_on
+        assert threshold.column.startswith("rated_")  # compared at the rated occupants
+        assert threshold.column.removeprefix("rated_") in ride.OCCUPANT_METRICS
+    brrc = comfort.THRESHOLDS["brrc_0.5g"]
+    assert (brrc.column, brrc.limit) == ("rated_peak_accel_g", 0.5)
     # No limit without a defined measurement: the paper's RSS, ISO bands over one crossing.
     assert not any(k.startswith(("paper_", "iso_")) for k in comfort.THRESHOLDS)

@@ -606,6 +606,15 @@ def cmd_run(args: argparse.Namespace) -> None:
     ] + [c for c in result.by_class.columns if c.startswith("exceedance_rate_")]
     print("\nper ride class:")
     _print_table(result.by_class[["ride_class", *columns]])
+    from .comfort import Threshold
+    from .traffic.run import threshold_notes
+
+    thresholds = result.metadata["resolved"]["thresholds"].values()
+    notes = threshold_notes(map(Threshold.from_record, thresholds), result.by_class.ride_class)
+    if notes:
+        print("exceedance_rate_<threshold>: the share of crossings above it")
+    for note in notes:
+        print(f"  {note}")
     print("\nper design:")
     by_design = result.by_design.set_index("design").T
     by_design.columns.name = None
@@ -783,8 +792,9 @@ def cmd_design(args: argparse.Namespace) -> None:
         f"height {args.height_m} m" if args.height_m is not None else f"length {args.length_m} m"
     )
     print(
-        f"{'Minimum length' if solved == 'length_m' else 'Maximum height'} for peak sprung "
-        f"acceleration <= {args.limit_g} g at {args.target_speed_kmh:g} km/h, {given} "
+        f"{'Minimum length' if solved == 'length_m' else 'Maximum height'} for peak "
+        f"acceleration at the rated occupants <= {args.limit_g} g at "
+        f"{args.target_speed_kmh:g} km/h, {given} "
         f"(searched {search[0]}-{search[1]} m); discomfort at +{steps[0]:g} and "
         f"+{steps[1]:g} km/h; V85 of cars and buses (driver model, 50 km/h street)"
     )
@@ -806,8 +816,9 @@ def cmd_design(args: argparse.Namespace) -> None:
     table = frame.reindex(columns=list(columns)).rename(columns=columns)
     _print_table(table, float_format="{:.3f}".format)
     print(
-        "a: peak sprung acceleration [g]; vdv [m/s^1.75]; jerk: peak at the target speed "
-        "[m/s^3]; V85 [km/h]"
+        "a: peak |vertical acceleration| at the rated occupants (a car's driver's seat, a "
+        "bus's passengers; the quarter car's body) [g], as the brrc_0.5g threshold; vdv "
+        "[m/s^1.75]; jerk: peak at the target speed [m/s^3]; V85 [km/h]"
     )
     for note in frame.loc[frame.note.astype(bool), ["family", "ride_class", "note"]].itertuples():
         print(f"note: {note.family}, {note.ride_class}: {note.note}")
@@ -1108,7 +1119,10 @@ def build_parser() -> argparse.ArgumentParser:
         "--limit-g",
         type=_positive,
         required=True,
-        help="limit on peak sprung acceleration [g] (BRRC: 0.5)",
+        help="limit on the peak acceleration at the rated occupants [g]: 0.5 is the BRRC's "
+        "printed value (the brrc_0.5g threshold); this model gives 0.44 g at a car's "
+        "driver's seat on the BRRC reference hump at 30 km/h (a study ranking's default "
+        "limit)",
     )
     size = p.add_mutually_exclusive_group(required=True)
     size.add_argument("--height-m", type=_positive, help="hump height [m]: find the minimum length")

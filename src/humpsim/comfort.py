@@ -13,6 +13,8 @@ References
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 import scipy.linalg
 from numpy.typing import ArrayLike
@@ -81,26 +83,166 @@ COMFORT_BANDS = (
     ("extremely uncomfortable", 2.0, np.inf),
 )
 
-THRESHOLDS = {
-    "brrc_0.5g": {
-        "metric": "peak_accel_g",
-        "value": 0.5,
-        "unit": "g",
-        "measured_on": "the driver: peak |vertical acceleration| at the rated "
-        "occupant outputs (a car's driver's seat; a bus's "
-        "passengers), unweighted",
-        "source": "Belgian Road Research Centre (BRRC/CRR), 'The comfort and "
-        "effectiveness of road humps': the vertical acceleration felt by "
-        "the driver, about 0.5 g at the reference hump's V85 (30 km/h); "
-        "its sensor, sign and filter are not stated",
+THRESHOLD_UNITS = {
+    "g": ("acceleration", STANDARD_GRAVITY_MS2),
+    "m/s^2": ("acceleration", 1.0),
+    "m/s^3": ("jerk", 1.0),
+    "m/s^1.75": ("dose", 1.0),
+}
+"""Units a threshold's value may be given in: unit -> (dimension, size in SI)."""
+
+THRESHOLD_METRICS: dict[str, dict] = {
+    "peak_accel": {
+        "columns": {"g": "peak_accel_g", "m/s^2": "peak_accel_ms2"},
+        "means": "peak absolute vertical acceleration (unweighted)",
+    },
+    "peak_upward_accel": {
+        "columns": {"g": "peak_upward_accel_g"},
+        "means": "largest upward vertical acceleration (unweighted)",
+    },
+    "peak_weighted_accel": {
+        "columns": {"g": "peak_weighted_accel_g"},
+        "means": "peak absolute Wk-weighted vertical acceleration (ISO 2631-1)",
+    },
+    "peak_jerk": {"columns": {"m/s^3": "peak_jerk_ms3"}, "means": "peak absolute vertical jerk"},
+    "wk_rms": {
+        "columns": {"m/s^2": "wk_rms_ms2"},
+        "means": "Wk-weighted r.m.s. a_w over the crossing's window (ISO 2631-1)",
+    },
+    "mtvv": {
+        "columns": {"m/s^2": "mtvv_ms2"},
+        "means": "MTVV (ISO 2631-1: the largest 1 s running r.m.s. of the Wk-weighted "
+        "acceleration)",
+    },
+    "vdv": {
+        "columns": {"m/s^1.75": "vdv_ms175"},
+        "means": "VDV (ISO 2631-1: the fourth-power vibration dose of the Wk-weighted "
+        "acceleration over the crossing's window)",
     },
 }
-"""Comfort thresholds a crossing is counted against, each with what it is measured on: the
-metric of :mod:`humpsim.ride` (taken as ``rated_<metric>``, the worst rated occupant output)
-and its source. Only limits with a defined measurement position are kept: the seed paper's
-0.17 g (an RSS of vertical and lateral acceleration whose source cannot be traced) and the ISO
-2631-1 Annex C bands (for an a_w over a defined exposure, not over one crossing's window,
-:func:`comfort_band`) are not thresholds of a crossing."""
+"""Metrics a threshold may limit: the occupant metrics of :data:`humpsim.ride.OCCUPANT_METRICS`
+a comfort limit can be put on (the crest factor is left out: it says whether the r.m.s.
+method is adequate, not how uncomfortable a crossing is), each with its ride columns by unit
+(``<occupant>_<column>``) and its meaning."""
+
+RATED = "rated"
+"""A threshold measured on the worst of a ride class's rated occupants (``rated_<metric>``)."""
+
+
+@dataclass(frozen=True)
+class Threshold:
+    """A comfort limit one crossing is counted against: ``metric`` (a key of
+    :data:`THRESHOLD_METRICS`) above ``value`` [``unit``, a key of :data:`THRESHOLD_UNITS`]
+    at occupant output ``on`` (:data:`RATED`: the worst of the class's rated occupants, a car's
+    driver's seat, a bus's passengers; or one occupant output such as ``driver_seat``, which
+    classes without that output do not have). Raises ValueError with a one-line reason for an
+    unknown metric or unit, a unit of another dimension than the metric's, or a value that is
+    negative or not finite."""
+
+    name: str
+    metric: str
+    value: float
+    unit: str
+    on: str = RATED
+    source: str = "user-defined"
+
+    def __post_init__(self):
+        if self.metric not in THRESHOLD_METRICS:
+            raise ValueError(
+                f"unknown metric {self.metric!r} (known: {', '.join(THRESHOLD_METRICS)})"
+            )
+        if self.unit not in THRESHOLD_UNITS:
+            raise ValueError(f"unknown unit {self.unit!r} (known: {', '.join(THRESHOLD_UNITS)})")
+        if self.unit not in self.units():
+            raise ValueError(
+                f"unit {self.unit!r} is not a unit of {self.metric} "
+                f"(give {' or '.join(self.units())})"
+            )
+        if not (np.isfinite(self.value) and self.value >= 0):
+            raise ValueError(f"value must be finite and >= 0, got {self.value!r}")
+
+    def units(self) -> list[str]:
+        """The units this threshold's metric may be given in."""
+        columns = THRESHOLD_METRICS[self.metric]["columns"]
+        dimension = THRESHOLD_UNITS[next(iter(columns))][0]
+        return [u for u, (d, _) in THRESHOLD_UNITS.items() if d == dimension]
+
+    @property
+    def column(self) -> str:
+        """The crossings column compared: ``<on>_<metric column>``, in this threshold's unit
+        where the ride gives that unit, else in its first."""
+        columns = THRESHOLD_METRICS[self.metric]["columns"]
+        return f"{self.on}_{columns.get(self.unit, next(iter(columns.values())))}"
+
+    @property
+    def limit(self) -> float:
+        """``value`` in the unit of :attr:`column` (the same number where the units agree)."""
+        columns = THRESHOLD_METRICS[self.metric]["columns"]
+        if self.unit in columns:
+            return float(self.value)
+        column_unit = next(iter(columns))
+        return float(self.value) * THRESHOLD_UNITS[self.unit][1] / THRESHOLD_UNITS[column_unit][1]
+
+    @property
+    def measured_on(self) -> str:
+        """What is compared, in words: the metric and the occupant output."""
+        return f"{THRESHOLD_METRICS[self.metric]['means']} at {self._where}"
+
+    @property
+    def _where(self) -> str:
+        if self.on == RATED:
+            return (
+                "the rated occupants (the worst of them: a car's driver's seat, a bus's passengers)"
+            )
+        return f"the {self.on} output (crossings of classes without one are not counted)"
+
+    def describe(self) -> str:
+        """One line: the name, the limit and what it is measured on."""
+        means = THRESHOLD_METRICS[self.metric]["means"]
+        return f"{self.name}: {means} above {self.value:g} {self.unit} at {self._where}"
+
+    @classmethod
+    def from_record(cls, record: dict) -> Threshold:
+        """The threshold of a :meth:`record` (read back from run.json or study.json)."""
+        return cls(*(record[k] for k in ("name", "metric", "value", "unit", "on", "source")))
+
+    def record(self) -> dict:
+        """Every field, ``column`` and ``measured_on``, as plain values (run.json)."""
+        return {
+            "name": self.name,
+            "metric": self.metric,
+            "value": self.value,
+            "unit": self.unit,
+            "on": self.on,
+            "column": self.column,
+            "measured_on": self.measured_on,
+            "source": self.source,
+        }
+
+
+BRRC_REFERENCE_HUMP = {"name": "sinusoidal", "height_m": 0.12, "length_m": 4.8}
+"""The BRRC reference round-top hump (Belgian royal decrees of 9 Oct 1998 and 3 May 2002:
+sinusoidal, 12 cm, 4.80 m), crossed at 30 km/h by 85 % of cars; the calibration anchor C1 of
+the driver model."""
+
+THRESHOLDS = {
+    "brrc_0.5g": Threshold(
+        "brrc_0.5g",
+        "peak_accel",
+        0.5,
+        "g",
+        RATED,
+        source="Belgian Road Research Centre (BRRC/CRR), 'The comfort and effectiveness of "
+        "road humps': the vertical acceleration felt by the driver, about 0.5 g at the "
+        "reference hump's V85 (30 km/h); its sensor, sign and filter are not stated (this "
+        "model gives 0.44 g at a car's driver's seat on that hump at 30 km/h)",
+    ),
+}
+"""Built-in comfort thresholds, by name, each with what it is measured on and its source;
+a scenario may define its own (:class:`Threshold`). Only limits with a defined measurement
+position are kept: the seed paper's 0.17 g (an RSS of vertical and lateral acceleration whose
+source cannot be traced) and the ISO 2631-1 Annex C bands (for an a_w over a defined exposure,
+not over one crossing's window, :func:`comfort_band`) are not thresholds of a crossing."""
 
 _PAD_S = 30.0  # [s] the slowest Wk/Wd/Wb pole (0.4 Hz, Q 0.71) decays by e^-53 in 30 s
 

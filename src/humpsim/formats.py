@@ -36,10 +36,11 @@ from pydantic import (
 )
 from pydantic_core import ErrorDetails
 
-from .comfort import THRESHOLDS
+from .comfort import RATED, THRESHOLD_METRICS, THRESHOLD_UNITS, THRESHOLDS
+from .comfort import Threshold as ComfortThreshold
 from .drivers import TOLERANCE_MODEL_SOURCES, DriverModel, driver_model, model_names
 from .profiles import PROFILES, make_profile, profile_options
-from .vehicles import RIDE_CLASSES
+from .vehicles import RIDE_CLASSES, occupant_outputs
 
 DEFAULT_RIDE_CLASS_BY_VCLASS = {
     "passenger": "passenger",
@@ -91,6 +92,9 @@ DEFAULT_VTYPES = {
 
 DEFAULT_THRESHOLDS = ("brrc_0.5g",)
 """Comfort thresholds a scenario reports when it names none (humpsim.comfort.THRESHOLDS)."""
+
+THRESHOLD_NAME_PATTERN = r"^[A-Za-z0-9][A-Za-z0-9_.\-]*$"
+"""A threshold's name: it becomes part of column names (``exceeds_<name>``)."""
 
 SHARE_TOLERANCE = 1e-6
 """How far a mix's shares may sum from 1 (TOML decimals are not exact binary fractions)."""
@@ -155,11 +159,6 @@ MappedRideClass = Annotated[
     str,
     AfterValidator(_known([*RIDE_CLASSES, NO_RIDE_CLASS], "ride class")),
     _Named('ride class (`humpsim vehicles`), or "none"'),
-]
-Threshold = Annotated[
-    str,
-    AfterValidator(_known(list(THRESHOLDS), "threshold")),
-    _Named("threshold name (humpsim.comfort.THRESHOLDS)"),
 ]
 EdgeId = Annotated[str, annotated_types.MinLen(1), _Named("edge id")]
 Share = Annotated[float, annotated_types.Ge(0), _Named("share >= 0")]
@@ -403,12 +402,101 @@ def load_driver_file(path: str | Path) -> DriverModel:
     return driver_model(name, overrides)
 
 
-class ComfortTable(_Table):
-    """``[comfort]``: which comfort thresholds are reported."""
+def _occupant_output(value):
+    if value != RATED and value not in occupant_outputs():
+        known = ", ".join([RATED, *occupant_outputs()])
+        raise ValueError(f"unknown occupant output {value!r} (known: {known})")
+    return value
 
-    thresholds: list[Threshold] = _field(
-        list(DEFAULT_THRESHOLDS), "exceedance thresholds reported (humpsim.comfort)"
+
+class ThresholdTable(_Table):
+    """``[[comfort.thresholds]]``: a comfort threshold: a built-in one by its name alone, or
+    your own with metric, value and unit."""
+
+    name: str = _field(
+        ...,
+        f"a built-in threshold ({', '.join(THRESHOLDS)}), or your own's name (letters, digits, "
+        "_ . -: it names the columns exceeds_<name> and exceedance_rate_<name>)",
+        pattern=THRESHOLD_NAME_PATTERN,
     )
+    metric: Annotated[str, AfterValidator(_known(list(THRESHOLD_METRICS), "metric"))] | None = (
+        _field(
+            None,
+            "what is limited: "
+            + "; ".join(f"{k}: {v['means']}" for k, v in THRESHOLD_METRICS.items()),
+        )
+    )
+    value: float | None = _field(None, "the limit: a crossing above it exceeds it (in unit)", ge=0)
+    unit: Annotated[str, AfterValidator(_known(list(THRESHOLD_UNITS), "unit"))] | None = _field(
+        None,
+        "of value: g or m/s^2 (accelerations, a_w, MTVV), m/s^3 (jerk), m/s^1.75 (VDV)",
+    )
+    on: Annotated[str, AfterValidator(_occupant_output)] = _field(
+        RATED,
+        "the occupant output measured: rated (the worst of each class's rated occupants: "
+        "a car's driver's seat, a bus's passengers) or one output (`humpsim vehicles`, e.g. "
+        "driver_seat; crossings of classes without it are not counted)",
+    )
+
+    @model_validator(mode="after")
+    def _defined(self):
+        given = [k for k in ("metric", "value", "unit") if getattr(self, k) is not None]
+        if self.name in THRESHOLDS:
+            if given or "on" in self.model_fields_set:
+                raise ValueError(f"{self.name!r} is a built-in threshold: give yours another name")
+            return self
+        if not given:
+            raise ValueError(
+                f"unknown threshold {self.name!r} (built in: {', '.join(THRESHOLDS)}; or "
+                "define one with name, metric, value and unit)"
+            )
+        missing = [k for k in ("metric", "value", "unit") if getattr(self, k) is None]
+        if missing:
+            raise ValueError(f"threshold {self.name!r}: {missing[0]}: missing")
+        self.threshold()  # a unit of another dimension than the metric's
+        return self
+
+    def threshold(self) -> ComfortThreshold:
+        """The threshold this table declares (ValueError for a unit that does not fit)."""
+        if self.name in THRESHOLDS:
+            return THRESHOLDS[self.name]
+        assert self.metric is not None and self.value is not None and self.unit is not None
+        return ComfortThreshold(self.name, self.metric, self.value, self.unit, self.on)
+
+
+def _named_thresholds(value):
+    """A threshold given by its name alone (a string) is the table of that name."""
+    if isinstance(value, list):
+        return [{"name": item} if isinstance(item, str) else item for item in value]
+    return value
+
+
+def _unique_threshold_names(tables):
+    seen = set()
+    for i, table in enumerate(tables):
+        if table.name in seen:
+            raise ValueError(f"duplicate threshold name {table.name!r} (thresholds[{i}])")
+        seen.add(table.name)
+    return tables
+
+
+class ComfortTable(_Table):
+    """``[comfort]``: the comfort thresholds each crossing is counted against; their exceedance
+    rates are reported per hump, class, design and in studies."""
+
+    thresholds: Annotated[
+        list[ThresholdTable],
+        BeforeValidator(_named_thresholds),
+        AfterValidator(_unique_threshold_names),
+        _Named("list of threshold names or tables"),
+    ] = _field(
+        list(DEFAULT_THRESHOLDS),
+        "built-in threshold names and/or [[comfort.thresholds]] tables of your own",
+    )
+
+    def defined(self) -> tuple[ComfortThreshold, ...]:
+        """The thresholds, in the order given."""
+        return tuple(table.threshold() for table in self.thresholds)
 
 
 class CorridorTable(_Table):
@@ -664,7 +752,12 @@ class RankingTable(_Table):
 
     design_speed_kmh: float = _field(30.0, "the speed the humps are designed for", "km/h", gt=0)
     ride_class: RideClass = _field("passenger", "whose comfort decides")
-    threshold: Threshold = _field("brrc_0.5g", "reported as exceedance rates")
+    threshold: str | None = _field(
+        None,
+        "the base scenario's threshold whose exceedance rates the report plots and the "
+        "ranking table shows (default: its first, brrc_0.5g unless it defines others)",
+        min_length=1,
+    )
     limit_g: float | None = _field(
         None,
         "comfort limit at the design speed (default: the BRRC reference hump's value at "
@@ -859,6 +952,7 @@ SCENARIO_TABLES = (
     ("vehicles", VehiclesTable),
     ("driver", DriverTable),
     ("comfort", ComfortTable),
+    ("comfort.thresholds", ThresholdTable),
     ("corridor", CorridorTable),
     ("capture", CaptureTable),
     ("routing", RoutingTable),

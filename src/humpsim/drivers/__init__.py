@@ -15,9 +15,16 @@ design use alike.
 
 from __future__ import annotations
 
+import math
+
+import numpy as np
+
+from .. import ride
+from ..comfort import Threshold
 from ..profiles import Profile
 from ..vehicles import VehicleModel, get_vehicle
 from .envelope import (
+    _KMH_PER_MS,
     DEFAULT_RESPONSE_METRIC,
     DEFAULT_SPEED_GRID_KMH,
     RESPONSE_METRICS,
@@ -73,6 +80,48 @@ def crossing_speed_percentile_kmh(
         speed_factor_sd,
         ride_class,
         emergency,
+    )
+
+
+SHARE_GRID_KMH = np.arange(5.0, 80.0001, 0.25)
+"""Crossing speeds [km/h] over which :func:`threshold_exceedance_share` integrates."""
+
+
+def threshold_exceedance_share(
+    profile: Profile,
+    threshold: Threshold,
+    ride_class: str = "passenger",
+    model: DriverModel | None = None,
+    vehicle: VehicleModel | None = None,
+    speed_limit_kmh: float = CALIBRATION_STREET["speed_limit_kmh"],
+    speed_factor_sd: float = CALIBRATION_STREET["speed_factor_sd"],
+) -> float:
+    """Share [-] of a population of free-flowing ``ride_class`` drivers whose crossing of
+    ``profile`` exceeds ``threshold``, each crossing at its own speed (the model's crossing
+    speed distribution, :meth:`DriverModel.exceedance_share`, desired speeds ``speed_limit_kmh``
+    [km/h] times a normal speed factor of sd ``speed_factor_sd`` [-]) and at constant speed
+    (:func:`humpsim.ride.constant_speed`): what a run of such drivers on humps of ``profile``
+    would give, up to braking on the hump and platoons. NaN if the class's vehicle has no
+    output of the threshold's. Integrated over :data:`SHARE_GRID_KMH`: the probability of each
+    0.25 km/h interval counts as exceeding when the metric at its ends' mean does."""
+    model = model or default_model()
+    vehicle = vehicle or get_vehicle(ride_class)
+    result = ride.constant_speed(profile, vehicle, SHARE_GRID_KMH / _KMH_PER_MS)
+    if threshold.column not in result.metrics:
+        return math.nan
+    metric = np.asarray(result[threshold.column], dtype=float)
+    faster = np.asarray(
+        model.exceedance_share(
+            profile, vehicle, SHARE_GRID_KMH, speed_limit_kmh, speed_factor_sd, ride_class
+        )
+    )
+    in_interval = -np.diff(faster)  # P(grid[i] < v <= grid[i + 1])
+    above = 0.5 * (metric[:-1] + metric[1:]) > threshold.limit
+    # Below the grid's first speed and above its last: counted as at those speeds.
+    return float(
+        (1.0 - faster[0]) * (metric[0] > threshold.limit)
+        + in_interval[above].sum()
+        + faster[-1] * (metric[-1] > threshold.limit)
     )
 
 
@@ -132,6 +181,7 @@ __all__ = [
     "DEFAULT_RESPONSE_METRIC",
     "DEFAULT_SPEED_GRID_KMH",
     "RESPONSE_METRICS",
+    "SHARE_GRID_KMH",
     "TOLERANCE_MODEL_PARAMETERS",
     "TOLERANCE_MODEL_SOURCES",
     "Z85",
@@ -151,5 +201,6 @@ __all__ = [
     "model_names",
     "register_model",
     "speed_between_humps_kmh",
+    "threshold_exceedance_share",
     "v85_between_humps_kmh",
 ]

@@ -23,7 +23,9 @@ import numpy as np
 import pandas as pd
 
 from .. import ride
+from ..comfort import BRRC_REFERENCE_HUMP, Threshold
 from ..profiles import make_profile
+from ..traffic.run import threshold_notes
 from ..vehicles import get_vehicle
 from . import statistics
 from .measures import CORRIDOR_METRICS, metric_bounds, run_metrics
@@ -288,18 +290,16 @@ def replications_table(runs: pd.DataFrame, long: pd.DataFrame, study: dict) -> p
     return pd.DataFrame(rows)
 
 
-REFERENCE_HUMP = {"name": "sinusoidal", "height_m": 0.12, "length_m": 4.8}
-"""The BRRC reference hump (calibration anchor C1), crossed at 30 km/h by 85 % of cars."""
-
-
 def ranking_limit_g(ranking: dict) -> float:
     """The comfort limit [g] of the ranking: ``limit_g`` if given, else the peak |a| at the
     rated occupants of the ride class on the BRRC reference hump at the design speed (as
-    comfortable when obeyed as the reference hump: 0.44 g at a car's driver's seat at 30 km/h,
-    the BRRC's "about 0.5 g" measured on the driver)."""
+    comfortable when obeyed as the reference hump). It is the quantity of the ``brrc_0.5g``
+    threshold and of ``humpsim design``, taken from the model on the hump the BRRC measured
+    rather than from its printed number: the BRRC's "about 0.5 g" on the driver there (sensor
+    and filter not stated) is 0.44 g at a car's driver's seat at 30 km/h in this model."""
     if ranking.get("limit_g") is not None:
         return float(ranking["limit_g"])
-    profile = make_profile(**REFERENCE_HUMP)
+    profile = make_profile(**BRRC_REFERENCE_HUMP)
     result = ride.constant_speed(
         profile, get_vehicle(ranking["ride_class"]), ranking["design_speed_kmh"] / 3.6
     )
@@ -310,7 +310,10 @@ def criterion_text(ranking: dict, confidence: float = DEFAULT_CONFIDENCE) -> str
     source = (
         "given"
         if ranking.get("limit_g") is not None
-        else "the BRRC reference hump's value at that speed (sinusoidal 0.12 x 4.8 m)"
+        else "this model's value on the BRRC reference hump, sinusoidal 0.12 x 4.8 m, at that "
+        "speed: as comfortable when obeyed as that hump, where the BRRC printed about 0.5 g "
+        "on the driver, the brrc_0.5g threshold's value; the model gives less there, so the "
+        "limit is the model's on the same hump, not the printed number"
     )
     return (
         f"Under each traffic condition (demand, mix, driver variant), the alternatives "
@@ -592,6 +595,10 @@ def _html(study, tables, pngs, ranking, confidence) -> str:
             "Every configuration ran the seeds given (no [replications] rule in the study)."
         )
     significant = int(differences.significant.sum()) if len(differences) else 0
+    notes = threshold_notes(
+        [Threshold.from_record(r) for r in study.get("thresholds", {}).values()],
+        set(summary.ride_class) - {"all"} if len(summary) else (),
+    )
     sections = [
         f"<h1>Study {html.escape(study['name'])}</h1>",
         f"<p>{done} of {len(runs)} runs complete, {len(failed)} failed. Written "
@@ -614,6 +621,7 @@ def _html(study, tables, pngs, ranking, confidence) -> str:
         "<h2>Per configuration (all vehicles, corridor)</h2>",
         table(_with_ci(summary, fleet_metrics)),
         "<h2>Exceedance rates per ride class</h2>",
+        "<ul>" + "".join(f"<li>{html.escape(note)}</li>" for note in notes) + "</ul>",
         table(by_class),
         "<h2>Designs at and above the design speed (rated occupants, constant speed)</h2>",
         table(curves),

@@ -81,6 +81,7 @@ class Study:
     seeds: tuple[int, ...]
     replications: statistics.ReplicationRule | None
     confidence: float
+    thresholds: tuple = ()  # the base scenario's comfort thresholds (humpsim.comfort.Threshold)
 
     def configurations(self) -> list[list[RunSpec]]:
         """The runs grouped by configuration (every factor but the seed), each group in the
@@ -125,6 +126,16 @@ def load_study(path: str | Path, driver_file: str | Path | None = None) -> Study
     except ValueError as error:
         fail("base_scenario", str(error))
 
+    ranking = declared.ranking.model_dump()
+    threshold_names = [t.name for t in base.thresholds]
+    if ranking["threshold"] is None:
+        ranking["threshold"] = next(iter(threshold_names), None)
+    elif ranking["threshold"] not in threshold_names:
+        fail(
+            "ranking.threshold",
+            f"{ranking['threshold']!r} is not one of the base scenario's [comfort] thresholds "
+            f"({', '.join(threshold_names) or 'none'})",
+        )
     rule = None
     seeds = declared.seeds or [base.seed]
     if declared.replications is not None:
@@ -132,7 +143,7 @@ def load_study(path: str | Path, driver_file: str | Path | None = None) -> Study
         rule = statistics.ReplicationRule(
             given.measure, given.half_width, given.confidence, given.min_runs, given.max_runs
         )
-        known = measure_names(base.thresholds)
+        known = measure_names([t.name for t in base.thresholds])
         if rule.measure not in known:
             fail(
                 "replications.measure",
@@ -239,10 +250,11 @@ def load_study(path: str | Path, driver_file: str | Path | None = None) -> Study
         path.resolve(),
         declared.name or path.stem,
         tuple(runs),
-        declared.ranking.model_dump(),
+        ranking,
         tuple(seeds),
         rule,
         rule.confidence if rule else DEFAULT_CONFIDENCE,
+        base.thresholds,
     )
 
 
@@ -762,6 +774,7 @@ def _write_study_json(out_dir, study, planned):
             "confidence": study.confidence,
             "seeds": list(study.seeds),
             "replications": None if rule is None else asdict(rule),
+            "thresholds": {t.name: t.record() for t in study.thresholds},
             "runs": [spec.key for spec in planned],
         },
     )

@@ -80,11 +80,14 @@ def _crossing_speeds(path, crossings, scenario):
 def _exceedance(path, crossings, scenario):
     fig, ax = plt.subplots(figsize=(9, 4))
     if not crossings.empty:
-        rates = crossings.groupby("hump_id")[[f"exceeds_{t}" for t in scenario.thresholds]].mean()
-        width = 0.8 / max(len(scenario.thresholds), 1)
+        names = [t.name for t in scenario.thresholds]
+        flags = crossings[[f"exceeds_{name}" for name in names]].astype(float)
+        rates = flags.groupby(crossings.hump_id).mean()
+        width = 0.8 / max(len(names), 1)
         x = np.arange(len(rates))
-        for i, name in enumerate(scenario.thresholds):
-            ax.bar(x + i * width, 100 * rates[f"exceeds_{name}"], width, label=name)
+        for i, threshold in enumerate(scenario.thresholds):
+            label = f"{threshold.name} ({threshold.metric} > {threshold.value:g} {threshold.unit})"
+            ax.bar(x + i * width, 100 * rates[f"exceeds_{threshold.name}"], width, label=label)
         ax.set_xticks(
             x + width * (len(scenario.thresholds) - 1) / 2, rates.index, rotation=45, ha="right"
         )

@@ -26,8 +26,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 import pandas as pd
 
-from .. import __version__, ride
-from ..comfort import THRESHOLDS
+from .. import __version__, comfort, ride
 from ..provenance import provenance
 from ..tables import write_csv
 from ..vehicles import flat_parameters
@@ -300,9 +299,10 @@ def _simulate_and_evaluate(
         crossings.pop("baseline_speed_kmh"),
     )
     corridor = corridor_tables(scenario, net, humps, records)
-    by_hump = summarise(crossings, "hump_id", scenario.thresholds)
-    by_class = summarise(crossings, "ride_class", scenario.thresholds)
-    by_design = summarise(crossings, "design", scenario.thresholds, corridor)
+    names = [t.name for t in scenario.thresholds]
+    by_hump = summarise(crossings, "hump_id", names)
+    by_class = summarise(crossings, "ride_class", names)
+    by_design = summarise(crossings, "design", names, corridor)
     network = network_outputs.network_tables(
         net, humps, {label: record.edge_data for label, record in records.items()}
     )
@@ -450,7 +450,7 @@ def _metadata(scenario, records, crossings, vehicle_model):
             "ride_class_by_vtype": scenario.ride_class_by_vtype,
             "ride_class_by_vclass": scenario.ride_class_by_vclass,
             "driver": scenario.driver.to_dict(),
-            "thresholds": {name: THRESHOLDS[name] for name in scenario.thresholds},
+            "thresholds": {t.name: t.record() for t in scenario.thresholds},
             "corridor_edges": list(scenario.corridor_edges),
             "capture": {"approach_m": scenario.approach_m, "radius_m": scenario.radius_m},
             "ride_solver_dt_s": ride.DEFAULT_DT_S,
@@ -544,7 +544,8 @@ def evaluate_crossings(
     motion: str = "euler",
 ) -> pd.DataFrame:
     """One row per vehicle and hump, in the order of arrival at the hump: who, where, speeds,
-    ride metrics and one ``exceeds_<threshold>`` flag per configured threshold.
+    ride metrics and one ``exceeds_<threshold>`` flag per configured threshold
+    (:func:`exceedances`).
 
     Traces are evaluated in batches of one hump design and one ride class (each cut to at most
     :data:`TRACE_BATCH_S` of traces, :func:`trace_batches`), on each class's
@@ -588,7 +589,7 @@ def evaluate_crossings(
             "crossing_speed_min_kmh",
             "crossing_speed_mean_kmh",
             *rated,
-            *(f"exceeds_{t}" for t in scenario.thresholds),
+            *(f"exceeds_{t.name}" for t in scenario.thresholds),
         ]
         return pd.DataFrame(columns=columns)
     tables = []
@@ -610,14 +611,68 @@ def evaluate_crossings(
     # vehicles (headway of 4-5 s or more) apart from those held up by a leader.
     frame["headway_s"] = frame.sort_values("entry_time_s").groupby("hump_id").entry_time_s.diff()
     frame = pd.concat([frame, metrics[rated + outputs].reset_index(drop=True)], axis=1)
-    for name in scenario.thresholds:
-        threshold = THRESHOLDS[name]
-        frame[f"exceeds_{name}"] = frame[f"rated_{threshold['metric']}"] > threshold["value"]
+    for threshold in scenario.thresholds:
+        frame[f"exceeds_{threshold.name}"] = exceedances(frame, threshold)
     # In the order of arrival at each hump: the same rows in the same order whatever order the
     # simulation finished its traces in (libsumo and TraCI report a step's vehicles apart).
     return frame.sort_values(["entry_time_s", "hump_id", "vehicle_id"], kind="stable").reset_index(
         drop=True
     )
+
+
+def exceedances(crossings: pd.DataFrame, threshold: comfort.Threshold) -> pd.Series:
+    """Whether each crossing is above ``threshold`` (strictly: a crossing at the limit meets
+    it), on its column of ``crossings`` (:attr:`humpsim.comfort.Threshold.column`). Crossings
+    without that output (a class without the occupant the threshold names) are missing
+    (nullable booleans), not counted either way."""
+    values = (
+        crossings[threshold.column].astype(float)
+        if threshold.column in crossings
+        else pd.Series(np.nan, index=crossings.index)
+    )
+    above = values > threshold.limit
+    if not values.isna().any():
+        return above
+    return above.astype("boolean").mask(values.isna())
+
+
+def threshold_notes(
+    thresholds: Iterable[comfort.Threshold], ride_classes: Iterable[str]
+) -> list[str]:
+    """How to read the exceedance rates of ``thresholds`` in a result with ``ride_classes``:
+    per threshold what it is measured on and what is typical (the share of free-flowing cars
+    above it on the BRRC reference hump, :func:`humpsim.drivers.threshold_exceedance_share`,
+    default driver model), and for classes in an assumed cab
+    (:data:`humpsim.vehicles.ASSUMED_CABS`) why their rates sit near 100 %."""
+    from ..drivers import threshold_exceedance_share
+    from ..profiles import make_profile
+    from ..vehicles import ASSUMED_CABS
+
+    thresholds = list(thresholds)
+    reference = make_profile(**comfort.BRRC_REFERENCE_HUMP)
+    hump = "the BRRC reference hump (sinusoidal, 0.12 m x 4.8 m, built for 30 km/h"
+    car_shares = [threshold_exceedance_share(reference, t, "passenger") for t in thresholds]
+    notes = [
+        f"{threshold.describe()}; typical: {100 * share:.0f} % of free-flowing cars exceed it "
+        f"on {hump}; driver model, 50 km/h street)."
+        if share == share
+        else f"{threshold.describe()}; no typical value: cars have no such output."
+        for threshold, share in zip(thresholds, car_shares)
+    ]
+    for ride_class in sorted(set(ride_classes) & set(ASSUMED_CABS)):
+        compared = ""
+        if thresholds and car_shares[0] == car_shares[0]:
+            share = threshold_exceedance_share(reference, thresholds[0], ride_class)
+            compared = (
+                f" (on the reference hump {100 * share:.0f} % of its crossings exceed "
+                f"{thresholds[0].name}, {100 * car_shares[0]:.0f} % of cars')"
+            )
+        notes.append(
+            f"{ride_class}: its occupants sit in an assumed cab ({ASSUMED_CABS[ride_class]}; "
+            "no published measurement of such a cab and seat), so its rates are indicative "
+            f"only, and sit near 100 % where a car's are moderate{compared}."
+        )
+    return notes
 
 
 # --- corridor: travel time, delay, speed profile ------------------------------------------
@@ -814,8 +869,8 @@ def summarise(
     crossings: pd.DataFrame, by: str, thresholds: Sequence[str], corridor: dict | None = None
 ) -> pd.DataFrame:
     """Counts, mean and 85th-percentile crossing speed, speed reduction against the baseline,
-    mean peak acceleration at the rated occupants [g], exceedance rate per threshold (names
-    of comfort.THRESHOLDS) per value of column ``by``;
+    mean peak acceleration at the rated occupants [g], exceedance rate per threshold (the
+    share of crossings above it, among those measured on its output) per value of column ``by``;
     given the ``corridor`` tables and ``by="design"``, also corridor travel time and delay,
     speeds midway between humps and emergency-vehicle delay per hump."""
     columns = [
@@ -843,7 +898,13 @@ def summarise(
             .groupby(crossings[by])
             .mean(),
             "mean_rated_peak_accel_g": grouped.rated_peak_accel_g.mean(),
-            **{f"exceedance_rate_{t}": grouped[f"exceeds_{t}"].mean() for t in thresholds},
+            **{
+                f"exceedance_rate_{t}": crossings[f"exceeds_{t}"]
+                .astype(float)
+                .groupby(crossings[by])
+                .mean()
+                for t in thresholds
+            },
         }
     ).reset_index()
     if by == "design" and corridor is not None:

@@ -21,7 +21,7 @@ from xml.etree.ElementTree import ParseError
 
 import sumolib
 
-from .. import drivers, formats
+from .. import comfort, drivers, formats
 from ..formats import DEFAULT_RIDE_CLASS_BY_VCLASS, DEFAULT_VTYPES, NO_RIDE_CLASS
 from ..vehicles import get_vehicle
 from . import humps as hump_files
@@ -64,7 +64,7 @@ class Scenario:
     ride_class_by_vtype: dict
     ride_class_by_vclass: dict
     driver: drivers.DriverModel
-    thresholds: tuple[str, ...]
+    thresholds: tuple[comfort.Threshold, ...]
     corridor_edges: tuple[str, ...]
     approach_m: float = 50.0
     radius_m: float = 200.0
@@ -190,7 +190,7 @@ def scenario_from_dict(raw: dict, path: str | Path) -> Scenario:
         ride_class_by_vtype=dict(declared.ride_classes.by_vtype),
         ride_class_by_vclass=DEFAULT_RIDE_CLASS_BY_VCLASS | dict(declared.ride_classes.by_vclass),
         driver=declared.driver_model(),
-        thresholds=tuple(declared.comfort.thresholds),
+        thresholds=declared.comfort.defined(),
         corridor_edges=tuple(corridor),
         approach_m=declared.capture.approach_m,
         radius_m=declared.capture.radius_m,

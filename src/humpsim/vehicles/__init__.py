@@ -32,6 +32,7 @@ References
 
 from __future__ import annotations
 
+import functools
 import math
 
 from .half_car import HalfCar
@@ -303,6 +304,27 @@ RIDE_CLASSES: dict[str, dict] = {
 }
 """Ride class -> {model kind: preset}."""
 
+ASSUMED_CABS = {
+    "heavy-truck": "a cab-over driver on a suspension seat of 1.8 Hz and damping ratio 0.35, "
+    "a frame on steel leaf springs of 1.8 and 2.2 Hz with damping ratio 0.15, no cab mounts",
+    "fire-engine": "a cab-over driver on a suspension seat of 1.8 Hz and damping ratio 0.35 "
+    "and a crew seat, a frame on steel springs of 1.7 and 2.0 Hz with damping ratio 0.20, no "
+    "cab mounts",
+}
+"""Ride classes whose rated occupants sit in an assumed cab: no published measurement of such a
+cab and seat was found, so what their occupants feel (and their exceedance rates) is
+indicative only: the stiff frame and light damping give their drivers' seats three to five times
+a car's peak acceleration at the same speed."""
+
+
+@functools.cache
+def occupant_outputs() -> tuple[str, ...]:
+    """Every occupant output name of the presets (a threshold or summary may name one)."""
+    names = {
+        o for p in RIDE_CLASSES.values() for v in p.values() for o in v.state_space().occupants
+    }
+    return tuple(sorted(names))
+
 
 def get_vehicle(
     ride_class: str, model: str | None = None, overrides: dict | None = None
@@ -328,6 +350,7 @@ def get_vehicle(
 
 
 __all__ = [
+    "ASSUMED_CABS",
     "DEFAULT_MODEL",
     "MODEL_KINDS",
     "RIDE_CLASSES",
@@ -338,5 +361,6 @@ __all__ = [
     "QuarterCar",
     "flat_parameters",
     "get_vehicle",
+    "occupant_outputs",
     "with_parameters",
 ]
