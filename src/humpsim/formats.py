@@ -760,8 +760,9 @@ class RankingTable(_Table):
     )
     limit_g: float | None = _field(
         None,
-        "comfort limit at the design speed (default: the BRRC reference hump's value at "
-        "that speed, at the ride class's rated occupants)",
+        "comfort limit on the peak acceleration at the rated occupants at the design speed "
+        "(default: this model's value on the BRRC reference hump at that speed, 0.438 g for a "
+        "car at 30 km/h, where BRRC printed about 0.5 g: the model's own terms)",
         "g",
         gt=0,
     )

@@ -95,8 +95,10 @@ def threshold_exceedance_share(
     vehicle: VehicleModel | None = None,
     speed_limit_kmh: float = CALIBRATION_STREET["speed_limit_kmh"],
     speed_factor_sd: float = CALIBRATION_STREET["speed_factor_sd"],
+    emergency: bool = False,
 ) -> float:
-    """Share [-] of a population of free-flowing ``ride_class`` drivers whose crossing of
+    """Share [-] of a population of free-flowing ``ride_class`` drivers (emergency crews with
+    ``emergency``) whose crossing of
     ``profile`` exceeds ``threshold``, each crossing at its own speed (the model's crossing
     speed distribution, :meth:`DriverModel.exceedance_share`, desired speeds ``speed_limit_kmh``
     [km/h] times a normal speed factor of sd ``speed_factor_sd`` [-]) and at constant speed
@@ -112,7 +114,13 @@ def threshold_exceedance_share(
     metric = np.asarray(result[threshold.column], dtype=float)
     faster = np.asarray(
         model.exceedance_share(
-            profile, vehicle, SHARE_GRID_KMH, speed_limit_kmh, speed_factor_sd, ride_class
+            profile,
+            vehicle,
+            SHARE_GRID_KMH,
+            speed_limit_kmh,
+            speed_factor_sd,
+            ride_class,
+            emergency,
         )
     )
     in_interval = -np.diff(faster)  # P(grid[i] < v <= grid[i + 1])

@@ -226,7 +226,10 @@ class ToleranceModel(DriverModel):
         """P(v > x) = P(desired > x) P(A (L/L_ref)^gamma > E(x)), A the mixture of compliant
         and non-compliant (or emergency) lognormal tolerances; SUMO's truncation of the speed
         factor (0.2-2) is ignored. Vectorised over ``speed_kmh``."""
-        import scipy.stats  # here, not at the top: a run never needs it (0.5 s to load)
+        # The normal's survival function as scipy.stats.norm.sf computes it (ndtr(-z)), from
+        # scipy.special: a run's terminal summary calls this, and scipy.stats takes 0.3-0.5 s
+        # of CPU to import.
+        from scipy.special import ndtr
 
         envelope = self.envelope(profile, vehicle)
         base = self.tolerance_median_g * self.class_factor(ride_class) * self.design_factor(profile)
@@ -237,14 +240,10 @@ class ToleranceModel(DriverModel):
             groups = ((1.0 - p, base), (p, base * self.non_compliant_factor))
         x = np.asarray(speed_kmh, dtype=float)
         log_e = np.log(envelope.at(x))
-        tolerant = sum(
-            w * scipy.stats.norm.sf((log_e - math.log(m)) / self.tolerance_sigma) for w, m in groups
-        )
+        tolerant = sum(w * ndtr(-(log_e - math.log(m)) / self.tolerance_sigma) for w, m in groups)
         v = envelope.speeds_kmh
         tolerant = np.where(x < v[0], 1.0, np.where(x >= v[-1], 0.0, tolerant))
-        return tolerant * scipy.stats.norm.sf(
-            (x - speed_limit_kmh) / (speed_limit_kmh * speed_factor_sd)
-        )
+        return tolerant * ndtr(-(x - speed_limit_kmh) / (speed_limit_kmh * speed_factor_sd))
 
 
 def _check_ride_class(ride_class):

@@ -662,10 +662,14 @@ def threshold_notes(
     for ride_class in sorted(set(ride_classes) & set(ASSUMED_CABS)):
         compared = ""
         if thresholds and car_shares[0] == car_shares[0]:
-            share = threshold_exceedance_share(reference, thresholds[0], ride_class)
+            drivers, crews = (
+                threshold_exceedance_share(reference, thresholds[0], ride_class, emergency=e)
+                for e in (False, True)
+            )
             compared = (
-                f" (on the reference hump {100 * share:.0f} % of its crossings exceed "
-                f"{thresholds[0].name}, {100 * car_shares[0]:.0f} % of cars')"
+                f" (on the reference hump {100 * drivers:.0f} % of its drivers' crossings "
+                f"exceed {thresholds[0].name} and {100 * crews:.0f} % of its emergency "
+                f"crews', against {100 * car_shares[0]:.0f} % of cars')"
             )
         notes.append(
             f"{ride_class}: its occupants sit in an assumed cab ({ASSUMED_CABS[ride_class]}; "
