@@ -32,7 +32,7 @@ thresholds = [
   { name = "local_0.3g", metric = "peak_accel", value = 0.3, unit = "g" },
   { name = "seat_0.3g", metric = "peak_accel", value = 0.3, unit = "g", on = "driver_seat" },
   { name = "vdv_1", metric = "vdv", value = 1.0, unit = "m/s^1.75" },
-  { name = "weighted_0.1g", metric = "peak_weighted_accel", value = 0.981, unit = "m/s^2" },
+  { name = "weighted_0.1g", metric = "peak_weighted_accel", value = 0.980665, unit = "m/s^2" },
 ]
 """
 NAMES = [
@@ -102,6 +102,7 @@ def test_user_thresholds_reach_every_summary_with_hand_checked_values(run_output
     expected = {
         "local_0.3g": by.rated_peak_accel_g.apply(lambda g: (g > 0.3).mean()),
         "vdv_1": by.rated_vdv_ms175.apply(lambda v: (v > 1.0).mean()),
+        # 0.980665 m/s^2 is 0.1 g: the ride gives the weighted peak in g only.
         "weighted_0.1g": by.rated_peak_weighted_accel_g.apply(lambda g: (g > 0.1).mean()),
     }
     for name, rates in expected.items():
@@ -322,3 +323,64 @@ def test_the_documented_reference_numbers_are_the_models():
     profile = make_profile(**comfort.BRRC_REFERENCE_HUMP)
     share = drivers.threshold_exceedance_share(profile, comfort.THRESHOLDS["brrc_0.5g"])
     assert f"{100 * share:.0f}" == "10"
+
+
+def test_a_study_aggregates_ranks_and_reports_user_thresholds(tmp_path):
+    """A 1-run study on a base scenario with its own thresholds: the study's summary carries
+    each threshold's rate (the run's own), the ranking table the ranking threshold's rate at
+    the design speed, and the report says what each threshold is measured on and what is
+    typical."""
+    from humpsim.study.study import run_study
+
+    text = (SCENARIOS / "corridor.toml").read_text()
+    text = text.replace('"../networks/', f'"{SCENARIOS.parent / "networks"}/')
+    text = text.replace('"corridor.humps.add.xml"', f'"{SCENARIOS / "corridor.humps.add.xml"}"')
+    text = text.replace(
+        'thresholds = ["brrc_0.5g"]',
+        'thresholds = ["brrc_0.5g", '
+        '{ name = "local_0.3g", metric = "peak_accel", value = 0.3, unit = "g" }]',
+    )
+    (tmp_path / "base.toml").write_text(text)
+    study = tmp_path / "study.toml"
+    study.write_text(f"""
+name = "user-thresholds"
+base_scenario = "{tmp_path / "base.toml"}"
+seeds = [1]
+duration_s = 150
+[placement]
+spacings_m = [120]
+offset_m = 60
+[[design]]
+name = "sin"
+profile = "sinusoidal"
+height_m = 0.08
+length_m = 4.0
+[ranking]
+threshold = "local_0.3g"
+""")
+    outcome = run_study(study, tmp_path / "out", workers=1, progress=False)
+    assert len(outcome.done) == 1 and not outcome.failed
+    out = outcome.out_dir
+    (run_dir,) = [p.parent for p in (out / "runs").glob("*/spec.json")]
+    by_class = pd.read_csv(run_dir / "result" / "summary_by_class.csv").set_index("ride_class")
+    summary = pd.read_parquet(out / "report" / "summary.parquet")
+    cars = summary[(summary.ride_class == "passenger")].set_index("metric")["mean"]
+    for name in ("brrc_0.5g", "local_0.3g"):
+        assert cars[f"exceedance_rate_{name}"] == pytest.approx(
+            by_class.loc["passenger", f"exceedance_rate_{name}"], abs=1e-6
+        )
+    crossings = pd.read_parquet(run_dir / "result" / "crossings.parquet")
+    slow_cars = crossings[
+        (crossings.ride_class == "passenger") & (crossings.crossing_speed_mean_kmh <= 30.0)
+    ]
+    ranking = pd.read_csv(out / "report" / "ranking.csv")
+    assert ranking["passenger:exceedance_rate_at_design_speed"].iloc[0] == pytest.approx(
+        (slow_cars.rated_peak_accel_g > 0.3).mean(), abs=1e-6
+    )  # CSV keeps 6 significant digits
+    recorded = json.loads((out / "study.json").read_text())["thresholds"]
+    assert list(recorded) == ["brrc_0.5g", "local_0.3g"]
+    page = (out / "report" / "report.html").read_text()
+    assert "local_0.3g: peak absolute vertical acceleration (unweighted) above 0.3 g" in page
+    assert "BRRC reference hump" in page
+    if "heavy-truck" in set(crossings.ride_class):  # the corridor's trucks
+        assert "heavy-truck: its occupants sit in an assumed cab" in page

@@ -71,7 +71,7 @@ from numpy.typing import ArrayLike
 
 from . import ride
 from ._generated import replace_generated_block
-from .comfort import STANDARD_GRAVITY_MS2
+from .comfort import STANDARD_GRAVITY_MS2, THRESHOLDS
 from .drivers import CALIBRATION_STREET, DriverModel, crossing_speed_percentile_kmh
 from .profiles import C2Spline, Profile, make_profile
 from .vehicles import VehicleModel, get_vehicle
@@ -1074,8 +1074,9 @@ TABLE_HEIGHTS_M = (0.05, 0.075, 0.10, 0.12)
 TABLE_SPEEDS_KMH = (20.0, 30.0, 40.0, 50.0)
 """Design speeds [km/h] of the design tables."""
 
-TABLE_LIMIT_G = 0.5
-"""Comfort limit of the design tables [g]: the BRRC's documented 0.5 g (comfort.THRESHOLDS)."""
+TABLE_LIMIT_G = THRESHOLDS["brrc_0.5g"].value
+"""Comfort limit of the design tables [g]: the BRRC's printed 0.5 g, the ``brrc_0.5g``
+threshold's (the peak acceleration at the rated occupants)."""
 
 OPTIMISATION_CASE = {"height_m": 0.10, "length_m": 4.0, "target_speed_kmh": 30.0}
 """The optimisation of docs/design-tables.md: the paper's 0.10 m x 4 m hump at 30 km/h."""

@@ -310,10 +310,10 @@ def criterion_text(ranking: dict, confidence: float = DEFAULT_CONFIDENCE) -> str
     source = (
         "given"
         if ranking.get("limit_g") is not None
-        else "this model's value on the BRRC reference hump, sinusoidal 0.12 x 4.8 m, at that "
-        "speed: as comfortable when obeyed as that hump, where the BRRC printed about 0.5 g "
-        "on the driver, the brrc_0.5g threshold's value; the model gives less there, so the "
-        "limit is the model's on the same hump, not the printed number"
+        else "this model's value on the BRRC reference hump, sinusoidal 0.12 x 4.8 m, at "
+        "that speed: a design as comfortable when obeyed as that hump, in the model's own "
+        "terms; BRRC printed about 0.5 g there on the driver, of unstated sensor and filter, "
+        "the brrc_0.5g threshold, and the model gives less on the same hump"
     )
     return (
         f"Under each traffic condition (demand, mix, driver variant), the alternatives "
