@@ -85,12 +85,14 @@ def _exceedance(path, crossings, scenario):
     humps = sorted(crossings.hump_id.unique(), key=natural_key) if not crossings.empty else []
     fig, ax = plt.subplots(figsize=(min(max(9.0, 0.22 * len(humps) + 2.0), 40.0), 4))
     if humps:
-        rates = crossings.groupby("hump_id")[[f"exceeds_{t}" for t in scenario.thresholds]].mean()
-        rates = rates.loc[humps]
-        width = 0.8 / max(len(scenario.thresholds), 1)
+        names = [t.name for t in scenario.thresholds]
+        flags = crossings[[f"exceeds_{name}" for name in names]].astype(float)
+        rates = flags.groupby(crossings.hump_id).mean().loc[humps]
+        width = 0.8 / max(len(names), 1)
         x = np.arange(len(rates))
-        for i, name in enumerate(scenario.thresholds):
-            ax.bar(x + i * width, 100 * rates[f"exceeds_{name}"], width, label=name)
+        for i, threshold in enumerate(scenario.thresholds):
+            label = f"{threshold.name} ({threshold.metric} > {threshold.value:g} {threshold.unit})"
+            ax.bar(x + i * width, 100 * rates[f"exceeds_{threshold.name}"], width, label=label)
         ax.set_xticks(
             x + width * (len(scenario.thresholds) - 1) / 2, rates.index, rotation=60, ha="right"
         )
