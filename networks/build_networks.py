@@ -1,7 +1,8 @@
 """Build humpsim's checked-in SUMO networks from plain nodes/edges XML.
 
 Run ``python networks/build_networks.py`` (or call :func:`build_corridor` /
-:func:`build_grid` / :func:`build_city` / :func:`build_bypass`). Each builder writes
+:func:`build_grid` / :func:`build_city` / :func:`build_bypass` /
+:func:`build_residential`). Each builder writes
 ``<name>.nod.xml`` and ``<name>.edg.xml`` in code and converts them with netconvert into
 ``<name>.net.xml``; all three files are checked in, and rebuilding gives byte-identical
 files.
@@ -42,6 +43,17 @@ city
     them one lane per direction at 50 km/h. Every junction has a set right of way, from
     high to low: arterial along x (priority 4), arterial along y (3), residential along x
     (2), residential along y (1).
+
+residential
+    A residential grid for dispersed route choice: three streets along x, South Street
+    (y = 0), Middle Street (y = 110 m, where the humps go) and North Street (y = 240 m),
+    crossed by Avenues A to D (x = 0, 150, 300, 450 m); each street along x runs on 150 m
+    beyond the grid to the west (``W0``, ``W1``, ``W2``) and the east (``E0``, ``E1``,
+    ``E2``), where through traffic enters and leaves. Grid nodes are named like netgenerate's
+    (``A0`` to ``D2``), edges by their nodes (``W1A1``, ``A1B1``, ...), opposites reversed.
+    The streets along x (priority 2) have right of way over the avenues (priority 1). The
+    only network here with street names (SUMO's edge ``name``), so that the run's outputs
+    speak of streets.
 
 bypass
     A humped main street with a parallel alternative, for route choice. ``W`` (x = -150 m)
@@ -95,6 +107,15 @@ CITY_BLOCK_M = 160.0
 
 CITY_ARTERIALS = (1, 4, 7)
 """Indices of the city's rows (along x) and columns (along y) that are arterials."""
+
+RESIDENTIAL_STREETS_Y_M = {"South Street": 0.0, "Middle Street": 110.0, "North Street": 240.0}
+"""The residential grid's streets along x and their y [m] (rows 0, 1, 2)."""
+
+RESIDENTIAL_AVENUES_X_M = {"Avenue A": 0.0, "Avenue B": 150.0, "Avenue C": 300.0, "Avenue D": 450.0}
+"""The residential grid's cross streets and their x [m] (columns A to D)."""
+
+RESIDENTIAL_APPROACH_M = 150.0
+"""Length of each street along x beyond the grid, west and east [m]."""
 
 BYPASS_NODES_M = {
     "W": (-150.0, 0.0),
@@ -157,7 +178,7 @@ def _node(node_id, x_m, y_m):
     return "node", {"id": node_id, "x": f"{x_m:.2f}", "y": f"{y_m:.2f}", "type": "priority"}
 
 
-def _edge(edge_id, from_node, to_node, priority):
+def _edge(edge_id, from_node, to_node, priority, street=None):
     return "edge", {
         "id": edge_id,
         "from": from_node,
@@ -165,10 +186,10 @@ def _edge(edge_id, from_node, to_node, priority):
         "priority": priority,
         "numLanes": 1,
         "speed": f"{SPEED_MS:.2f}",
-    }
+    } | ({} if street is None else {"name": street})
 
 
-def _netconvert(out_dir, name, nodes, edges):
+def _netconvert(out_dir, name, nodes, edges, options=NETCONVERT_OPTIONS):
     """Write ``name``.nod.xml/.edg.xml into ``out_dir`` and convert them to ``name``.net.xml."""
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
@@ -186,7 +207,7 @@ def _netconvert(out_dir, name, nodes, edges):
             edg,
             "--output-file",
             net,
-            *NETCONVERT_OPTIONS,
+            *options,
         ],
         cwd=out_dir,
         capture_output=True,
@@ -327,6 +348,42 @@ def build_bypass(out_dir=NETWORKS_DIR):
     return _netconvert(out_dir, "bypass", nodes, edges)
 
 
+def build_residential(out_dir=NETWORKS_DIR):
+    """Build the residential grid of three named streets along x and four avenues.
+
+    Parameters
+    ----------
+    out_dir : path-like
+        Directory for ``residential.nod.xml``, ``residential.edg.xml`` and
+        ``residential.net.xml``.
+
+    Returns
+    -------
+    pathlib.Path
+        The written ``residential.net.xml``.
+    """
+    columns = list(RESIDENTIAL_AVENUES_X_M.values())
+    nodes, edges = [], []
+    for row, (street, y) in enumerate(RESIDENTIAL_STREETS_Y_M.items()):
+        west, east = f"W{row}", f"E{row}"
+        nodes.append(_node(west, columns[0] - RESIDENTIAL_APPROACH_M, y))
+        nodes.append(_node(east, columns[-1] + RESIDENTIAL_APPROACH_M, y))
+        along = [west] + [_grid_name(col, row) for col in range(len(columns))] + [east]
+        for col, x in enumerate(columns):
+            nodes.append(_node(_grid_name(col, row), x, y))
+        for a, b in zip(along, along[1:]):
+            edges.append(_edge(a + b, a, b, _PRIORITY_MAIN, street))
+            edges.append(_edge(b + a, b, a, _PRIORITY_MAIN, street))
+    for col, avenue in enumerate(RESIDENTIAL_AVENUES_X_M):
+        for row in range(len(RESIDENTIAL_STREETS_Y_M) - 1):
+            a, b = _grid_name(col, row), _grid_name(col, row + 1)
+            edges.append(_edge(a + b, a, b, _PRIORITY_MINOR, avenue))
+            edges.append(_edge(b + a, b, a, _PRIORITY_MINOR, avenue))
+    named = list(NETCONVERT_OPTIONS)
+    named[named.index("--output.street-names") + 1] = "true"
+    return _netconvert(out_dir, "residential", nodes, edges, tuple(named))
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument(
@@ -336,7 +393,7 @@ def main(argv=None):
         help="directory for the network files (default: next to this script)",
     )
     args = parser.parse_args(argv)
-    for build in (build_corridor, build_grid, build_city, build_bypass):
+    for build in (build_corridor, build_grid, build_city, build_bypass, build_residential):
         print(build(args.out_dir))
 
 

@@ -463,6 +463,33 @@ class RoutingTable(_Table):
         "s",
         gt=0,
     )
+    choice: Literal["fastest", "logit"] = _field(
+        "fastest",
+        "how vehicles given by origin and destination choose: fastest (SUMO's rerouting "
+        "device, every vehicle its fastest route) or logit (each vehicle draws among route "
+        "alternatives by their generalised costs, duarouter; docs/routing.md)",
+    )
+    logit_theta_per_s: float = _field(
+        0.1,
+        "the logit's dispersion theta: a route costing 1 s more is taken exp(-theta) times "
+        "as often (choice = logit)",
+        "1/s",
+        gt=0,
+    )
+    discomfort_s_per_g: float = _field(
+        10.0,
+        "travel time a driver gives to avoid one hump crossing felt at 1 g, added to each "
+        "hump's time cost (choice = logit)",
+        "s/g",
+        ge=0,
+    )
+    route_alternatives: int = _field(
+        3,
+        "routes per vehicle to choose from at most: free-flow fastest, fastest by "
+        "generalised cost, and more by randomly disturbed costs (choice = logit)",
+        ge=2,
+        le=10,
+    )
 
 
 class OutputsTable(_Table):

@@ -21,6 +21,7 @@ from numpy.typing import ArrayLike
 
 from ..profiles import Profile
 from ..vehicles import VehicleModel, get_vehicle
+from .envelope import Envelope
 
 
 @dataclass(frozen=True)
@@ -90,6 +91,11 @@ class DriverModel(abc.ABC):
     ) -> np.ndarray:
         """The speed [km/h] each of ``drivers`` would cross ``profile`` at, before the cap at
         its desired speed."""
+
+    @abc.abstractmethod
+    def envelope(self, profile: Profile, vehicle: VehicleModel) -> Envelope:
+        """What the occupants feel on ``profile`` over the speed grid, the response this
+        model's tolerances act on (:class:`~humpsim.drivers.envelope.Envelope`)."""
 
     @abc.abstractmethod
     def median_crossing_speed_kmh(

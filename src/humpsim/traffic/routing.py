@@ -87,6 +87,20 @@ class Routing:
         Every vehicle gets SUMO's rerouting device and is rerouted en route with this
         period [s], in both runs; None: only trips and flows given by first and last edge
         are routed, once, at insertion.
+    choice : str
+        "fastest": SUMO's rerouting device gives each trip its fastest route at insertion
+        (deterministic); "logit": each vehicle draws its route among alternatives by a logit
+        of their generalised costs (:mod:`.logit_routes`, duarouter), in both runs.
+    logit_theta_per_s : float
+        The logit's dispersion theta [1/s] (``choice = "logit"``): a route costing Delta c
+        more than another is taken exp(-theta Delta c) times as often.
+    discomfort_s_per_g : float
+        Seconds of travel time [s/g] a driver gives to avoid one crossing felt at 1 g
+        (:func:`hump_discomfort_g`); ``choice = "logit"`` only.
+    route_alternatives : int
+        Routes per vehicle to choose from at most (duarouter's ``--max-alternatives``):
+        the free-flow fastest, the fastest by generalised cost, and the fastest by
+        randomly disturbed generalised costs (``choice = "logit"``).
     configured : bool
         The scenario has a ``[routing]`` table: route choice is part of the study, and
         the routes both runs took are reported (:func:`write_route_choice`).
@@ -98,6 +112,10 @@ class Routing:
     hump_aware: bool = False
     adapt_to_traffic: bool = True
     rerouting_period_s: float | None = None
+    choice: str = "fastest"
+    logit_theta_per_s: float = 0.1
+    discomfort_s_per_g: float = 10.0
+    route_alternatives: int = 3
     configured: bool = False
     weight_file: Path | None = None
 
@@ -132,17 +150,43 @@ def hump_time_cost_s(
     )
 
 
+def hump_discomfort_g(
+    profile: Profile,
+    vehicle: VehicleModel,
+    model: drivers.DriverModel,
+    desired_speed_kmh: float,
+    ride_class: str = ROUTING_RIDE_CLASS,
+) -> float:
+    """What the median driver of ``ride_class`` feels [g] at one crossing of ``profile``: the
+    model's response envelope (:meth:`humpsim.drivers.DriverModel.envelope`, the response
+    its tolerance acts on) at the median compliant driver's crossing speed, at most
+    ``desired_speed_kmh`` [km/h].
+
+    A hump the median driver slows for is felt at about its tolerance; a gentle one it
+    crosses at the desired speed, at less; a class with a higher tolerance (buses, trucks)
+    crosses faster and feels more.
+    """
+    crossing_kmh = min(
+        model.median_crossing_speed_kmh(profile, vehicle, ride_class), desired_speed_kmh
+    )
+    return float(model.envelope(profile, vehicle).at(crossing_kmh))
+
+
 def edge_hump_costs_s(
-    scenario: Scenario, net: sumolib.net.Net, humps: Iterable[Hump]
+    scenario: Scenario,
+    net: sumolib.net.Net,
+    humps: Iterable[Hump],
+    ride_class: str = ROUTING_RIDE_CLASS,
+    discomfort_s_per_g: float = 0.0,
 ) -> dict[str, float]:
-    """Per edge with humps, the time [s] the median passenger car
-    (:data:`ROUTING_RIDE_CLASS`, the scenario's vehicle and driver model) loses at the
-    edge's humps from its speed limit, as one series in lane order
-    (:func:`humpsim.drivers.hump_series_delay_s`; a ``both_directions`` hump costs on each
-    edge it lies on).
+    """Per edge with humps, the time [s] the median driver of ``ride_class`` (the
+    scenario's vehicle and driver model) loses at the edge's humps from its speed limit, as
+    one series in lane order (:func:`humpsim.drivers.hump_series_delay_s`; a
+    ``both_directions`` hump costs on each edge it lies on), plus ``discomfort_s_per_g``
+    [s/g] times what it feels at each crossing (:func:`hump_discomfort_g`).
     Humps that overlap along the edge (one per lane of a multi-lane street) count once, as
-    the slowest of them."""
-    vehicle = scenario.vehicle(ROUTING_RIDE_CLASS)
+    the slowest (and most felt) of them."""
+    vehicle = scenario.vehicle(ride_class)
     model = scenario.driver
     by_edge: dict[str, list] = {}
     for hump in humps:
@@ -150,17 +194,22 @@ def edge_hump_costs_s(
     costs: dict[str, float] = {}
     for edge_id, on_edge in by_edge.items():
         limit_kmh = net.getEdge(edge_id).getSpeed() * _KMH_PER_MS
-        crossings: list[list[float]] = []  # [start_m, end_m, speed_kmh] per crossing
+        crossings: list[list[float]] = []  # [start_m, end_m, speed_kmh, felt_g] per crossing
         for hump in sorted(on_edge, key=lambda h: h.pos_m):
             speed_kmh = min(
-                model.median_crossing_speed_kmh(hump.profile, vehicle, ROUTING_RIDE_CLASS),
-                limit_kmh,
+                model.median_crossing_speed_kmh(hump.profile, vehicle, ride_class), limit_kmh
+            )
+            felt_g = (
+                hump_discomfort_g(hump.profile, vehicle, model, limit_kmh, ride_class)
+                if discomfort_s_per_g
+                else 0.0
             )
             if crossings and hump.pos_m < crossings[-1][1]:  # side by side: one crossing
                 last = crossings[-1]
                 last[1], last[2] = max(last[1], hump.end_m), min(last[2], speed_kmh)
+                last[3] = max(last[3], felt_g)
             else:
-                crossings.append([hump.pos_m, hump.end_m, speed_kmh])
+                crossings.append([hump.pos_m, hump.end_m, speed_kmh, felt_g])
         costs[edge_id] = drivers.hump_series_delay_s(
             limit_kmh,
             [c[2] for c in crossings],
@@ -168,7 +217,7 @@ def edge_hump_costs_s(
             [b[0] - a[1] for a, b in zip(crossings, crossings[1:])],
             model.decel_median_ms2,
             model.accel_median_ms2,
-        )
+        ) + discomfort_s_per_g * sum(c[3] for c in crossings)
     return costs
 
 
@@ -329,13 +378,95 @@ def route_choice(routes: Mapping[str, pd.DataFrame], humped_edges: Iterable[str]
     )
 
 
+STREET_COLUMNS = [
+    "street",
+    "humped",
+    "baseline_vehicles",
+    "humps_vehicles",
+    "change_vehicles",
+    "left_vehicles",
+    "share_left",
+    "joined_vehicles",
+    "went_to",
+]
+"""``route_choice_streets.csv``: per street, the vehicles (arrived in both runs) whose route
+used it in each run, those that used it without humps but not with them (``left``) and
+their share, those that came to it, and the streets the leavers took instead."""
+
+
+def street_diversion(
+    routes: Mapping[str, pd.DataFrame], street_of: Mapping[str, str], humped_edges: Iterable[str]
+) -> tuple[pd.DataFrame, dict]:
+    """Where vehicles went: :data:`STREET_COLUMNS` per street, from the routes of each run
+    (``routes`` as in :func:`route_choice`; ``street_of``: edge id -> street name, edges
+    not listed their own street), over the vehicles that arrived in both runs; and the
+    vehicles that left the humped streets for other routes: those whose route used a
+    humped edge without humps and none with them (``vehicles`` of ``of``; ``not_arrived``:
+    vehicles of the baseline's humped-street traffic still on their way, or never in, when
+    the hump run ended; they are not counted as left)."""
+    humped = set(humped_edges)
+    base = routes["baseline"].set_index("vehicle_id").route
+    humps = routes["humps"].set_index("vehicle_id").route
+    common = base.index.intersection(humps.index, sort=False)
+
+    def streets(route):
+        return {street_of.get(e, e) for e in route.split()}
+
+    before = {v: streets(base[v]) for v in common}
+    after = {v: streets(humps[v]) for v in common}
+    humped_streets = {street_of.get(e, e) for e in humped}
+    rows = []
+    for street in sorted(set().union(*before.values(), *after.values())):
+        used_before = {v for v in common if street in before[v]}
+        used_after = {v for v in common if street in after[v]}
+        left = used_before - used_after
+        went: dict[str, int] = {}
+        for v in left:
+            for other in after[v] - before[v]:
+                went[other] = went.get(other, 0) + 1
+        rows.append(
+            {
+                "street": street,
+                "humped": street in humped_streets,
+                "baseline_vehicles": len(used_before),
+                "humps_vehicles": len(used_after),
+                "change_vehicles": len(used_after) - len(used_before),
+                "left_vehicles": len(left),
+                "share_left": len(left) / len(used_before) if used_before else np.nan,
+                "joined_vehicles": len(used_after - used_before),
+                "went_to": "; ".join(
+                    f"{name} {n}"
+                    for name, n in sorted(went.items(), key=lambda kv: (-kv[1], kv[0]))
+                ),
+            }
+        )
+    on_humps_before = {v for v in base.index if humped & set(base[v].split())}
+    left = {v for v in on_humps_before & set(common) if not humped & set(humps[v].split())}
+    moved = {
+        "vehicles": len(left),
+        "of": len(on_humps_before),
+        "share": len(left) / len(on_humps_before) if on_humps_before else None,
+        "not_arrived": len(on_humps_before - set(common)),
+    }
+    return pd.DataFrame(rows, columns=STREET_COLUMNS), moved
+
+
 def write_route_choice(
-    work: Path, sumo_dir: Path, scenario: Scenario, net: sumolib.net.Net, humps: Sequence[Hump]
+    work: Path,
+    sumo_dir: Path,
+    scenario: Scenario,
+    net: sumolib.net.Net,
+    humps: Sequence[Hump],
+    edges: pd.DataFrame | None = None,
+    logit: Mapping | None = None,
 ) -> dict | None:
-    """``route_choice.csv`` in ``work`` from both runs' vehroute outputs in ``sumo_dir``, and
-    its summary for run.json (the hump costs per edge, and per run the arrived vehicles and
-    those whose route has a humped edge); None when the scenario configures no route
-    choice."""
+    """``route_choice.csv`` and ``route_choice_streets.csv`` (:func:`street_diversion`; the
+    streets are those of ``edges``, the network report's edge table, columns ``edge_id``
+    and ``street``) in ``work`` from both runs' vehroute outputs in ``sumo_dir``, and their
+    summary for run.json (the options, the hump costs per edge, per run the arrived vehicles
+    and those whose route has a humped edge, the vehicles that left the humped streets for
+    other routes, and with ``logit`` (:func:`.logit_routes.route_demand`) its costs and run
+    time); None when the scenario configures no route choice."""
     routing = scenario.routing
     if not routing.configured:
         return None
@@ -346,30 +477,56 @@ def write_route_choice(
     }
     table = route_choice(routes, humped)
     write_csv(table, Path(work) / "route_choice.csv")
+    street_of = {} if edges is None else dict(zip(edges.edge_id, edges.street))
+    streets, moved = street_diversion(routes, street_of, humped)
+    write_csv(streets, Path(work) / "route_choice_streets.csv")
+    fastest = routing.choice == "fastest"
     summary: dict = {
+        "choice": routing.choice,
         "hump_aware": routing.hump_aware,
         "adapt_to_traffic": routing.adapt_to_traffic,
         "rerouting_period_s": routing.rerouting_period_s,
-        "cost_ride_class": ROUTING_RIDE_CLASS,
+        "cost_ride_class": ROUTING_RIDE_CLASS if fastest else "each class its own",
         "edge_hump_costs_s": edge_hump_costs_s(scenario, net, humps) if routing.hump_aware else {},
         # the hump run's --weight-files (its command in run.json is the baseline's form)
         "weight_file": f"sumo/{WEIGHT_FILE}" if routing.hump_aware else None,
     }
+    if logit is not None:
+        summary["logit"] = {
+            "theta_per_s": routing.logit_theta_per_s,
+            "discomfort_s_per_g": routing.discomfort_s_per_g,
+            "route_alternatives": routing.route_alternatives,
+            "generalised_costs_s": logit["generalised_costs_s"],
+            "duarouter_calls": logit["duarouter_calls"],
+            "duarouter_s": logit["duarouter_s"],
+        }
     for label, frame in routes.items():
         on_humps = frame.route.str.split().map(lambda edges: bool(humped & set(edges)))
         summary[label] = {
             "arrived_vehicles": int(len(frame)),
             "vehicles_on_humped_edges": int(on_humps.sum()),
         }
+    summary["left_for_other_routes"] = moved
+    summary["streets"] = [
+        {k: (None if isinstance(v, float) and not np.isfinite(v) else v) for k, v in row.items()}
+        for row in streets.to_dict("records")
+    ]
     return summary
 
 
 def describe(summary: Mapping) -> str:
-    """One line on the route choice of a :func:`write_route_choice` summary."""
+    """One line on the route choice of a :func:`write_route_choice` summary: the humped
+    streets' traffic in both runs, and the vehicles that drove them without humps and took
+    another route with them (vehicles still on their way at the end are not counted)."""
     base, humps = summary["baseline"], summary["humps"]
+    moved = summary["left_for_other_routes"]
+    share = "" if moved["share"] is None else f" ({100 * moved['share']:.1f} %)"
     return (
         f"route choice: on humped streets {base['vehicles_on_humped_edges']} of "
         f"{base['arrived_vehicles']} arrived vehicles without humps, "
         f"{humps['vehicles_on_humped_edges']} of {humps['arrived_vehicles']} with humps "
-        "(route_choice.csv)"
+        f"(route_choice.csv); {moved['vehicles']} of the {moved['of']} that drove them "
+        f"without humps left for other routes{share}"
+        + (f", {moved['not_arrived']} still on their way" if moved["not_arrived"] else "")
+        + " (route_choice_streets.csv)"
     )

@@ -33,7 +33,7 @@ from ..tables import write_csv
 from ..vehicles import flat_parameters
 from . import baseline as baselines
 from . import humps as hump_files
-from . import network_outputs, routing
+from . import logit_routes, network_outputs, routing
 from . import scenario as scenario_files
 from .checks import check_before_sumo, utf8_file
 from .controller import CrossingTrace
@@ -231,8 +231,11 @@ def _simulate_and_evaluate(
     sumo_dir = work / "sumo"
     sumo_dir.mkdir()
     routes = scenario_files.write_demand(scenario, sumo_dir / "demand.rou.xml")
+    # [routing] choice = "logit": each run drives its own routed demand (logit_routes)
+    logit = logit_routes.route_demand(scenario, net, humps, sumo_dir)
+    routes_of = {"baseline": routes, "humps": routes} if logit is None else logit["routes"]
     points = baselines.capture_points(humps if baseline_humps is None else baseline_humps)
-    key = baselines.baseline_key(scenario, routes, points, vehicle_model)
+    key = baselines.baseline_key(scenario, routes_of["baseline"], points, vehicle_model)
     span_s = _span_s(scenario, last_departure)
     until = "" if last_departure is None else f" (until done; last departure {last_departure:g} s)"
     # Both runs measure noise on the streets of every hump the baseline watches (the key
@@ -250,7 +253,7 @@ def _simulate_and_evaluate(
             simulated,
             watched,
             net,
-            routes,
+            routes_of[label],
             sumo_dir,
             f"{label}.",
             control,
@@ -333,7 +336,9 @@ def _simulate_and_evaluate(
             "cache": None if baseline_cache is None else str(baseline_cache),
             "locations": len(points),
         },
-        "routing": routing.write_route_choice(work, sumo_dir, scenario, net, humps),
+        "routing": routing.write_route_choice(
+            work, sumo_dir, scenario, net, humps, network["edges"], logit
+        ),
         "network": network_outputs.summary(network),
     }
     metadata["cpu_s"] = _cpu_breakdown(records, cached, evaluation_s, evaluation_start_s)
