@@ -49,7 +49,8 @@ residential
     (y = 0), Middle Street (y = 110 m, where the humps go) and North Street (y = 240 m),
     crossed by Avenues A to D (x = 0, 150, 300, 450 m); each street along x runs on 150 m
     beyond the grid to the west (``W0``, ``W1``, ``W2``) and the east (``E0``, ``E1``,
-    ``E2``), where through traffic enters and leaves. Grid nodes are named like netgenerate's
+    ``E2``), where through traffic enters and leaves (named as streets of their own, e.g.
+    "Middle Street west approach"). Grid nodes are named like netgenerate's
     (``A0`` to ``D2``), edges by their nodes (``W1A1``, ``A1B1``, ...), opposites reversed.
     The streets along x (priority 2) have right of way over the avenues (priority 1). The
     only network here with street names (SUMO's edge ``name``), so that the run's outputs
@@ -371,9 +372,13 @@ def build_residential(out_dir=NETWORKS_DIR):
         along = [west] + [_grid_name(col, row) for col in range(len(columns))] + [east]
         for col, x in enumerate(columns):
             nodes.append(_node(_grid_name(col, row), x, y))
-        for a, b in zip(along, along[1:]):
-            edges.append(_edge(a + b, a, b, _PRIORITY_MAIN, street))
-            edges.append(_edge(b + a, b, a, _PRIORITY_MAIN, street))
+        for k, (a, b) in enumerate(zip(along, along[1:])):
+            # the approaches are streets of their own: through traffic drives them whichever
+            # street it takes across the grid
+            name = f"{street} west approach" if k == 0 else street
+            name = f"{street} east approach" if k == len(along) - 2 else name
+            edges.append(_edge(a + b, a, b, _PRIORITY_MAIN, name))
+            edges.append(_edge(b + a, b, a, _PRIORITY_MAIN, name))
     for col, avenue in enumerate(RESIDENTIAL_AVENUES_X_M):
         for row in range(len(RESIDENTIAL_STREETS_Y_M) - 1):
             a, b = _grid_name(col, row), _grid_name(col, row + 1)

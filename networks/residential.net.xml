@@ -375,7 +375,7 @@
     <edge id="A0B0" from="A0" to="B0" name="South Street" priority="2">
         <lane id="A0B0_0" index="0" speed="13.89" length="135.60" shape="7.20,-1.60 142.80,-1.60"/>
     </edge>
-    <edge id="A0W0" from="A0" to="W0" name="South Street" priority="2">
+    <edge id="A0W0" from="A0" to="W0" name="South Street west approach" priority="2">
         <lane id="A0W0_0" index="0" speed="13.89" length="142.80" shape="-7.20,1.60 -150.00,1.60"/>
     </edge>
     <edge id="A1A0" from="A1" to="A0" name="Avenue A" priority="1">
@@ -387,7 +387,7 @@
     <edge id="A1B1" from="A1" to="B1" name="Middle Street" priority="2">
         <lane id="A1B1_0" index="0" speed="13.89" length="135.60" shape="7.20,108.40 142.80,108.40"/>
     </edge>
-    <edge id="A1W1" from="A1" to="W1" name="Middle Street" priority="2">
+    <edge id="A1W1" from="A1" to="W1" name="Middle Street west approach" priority="2">
         <lane id="A1W1_0" index="0" speed="13.89" length="142.80" shape="-7.20,111.60 -150.00,111.60"/>
     </edge>
     <edge id="A2A1" from="A2" to="A1" name="Avenue A" priority="1">
@@ -396,7 +396,7 @@
     <edge id="A2B2" from="A2" to="B2" name="North Street" priority="2">
         <lane id="A2B2_0" index="0" speed="13.89" length="135.60" shape="7.20,238.40 142.80,238.40"/>
     </edge>
-    <edge id="A2W2" from="A2" to="W2" name="North Street" priority="2">
+    <edge id="A2W2" from="A2" to="W2" name="North Street west approach" priority="2">
         <lane id="A2W2_0" index="0" speed="13.89" length="142.80" shape="-7.20,241.60 -150.00,241.60"/>
     </edge>
     <edge id="B0A0" from="B0" to="A0" name="South Street" priority="2">
@@ -465,7 +465,7 @@
     <edge id="D0D1" from="D0" to="D1" name="Avenue D" priority="1">
         <lane id="D0D1_0" index="0" speed="13.89" length="95.60" shape="451.60,7.20 451.60,102.80"/>
     </edge>
-    <edge id="D0E0" from="D0" to="E0" name="South Street" priority="2">
+    <edge id="D0E0" from="D0" to="E0" name="South Street east approach" priority="2">
         <lane id="D0E0_0" index="0" speed="13.89" length="142.80" shape="457.20,-1.60 600.00,-1.60"/>
     </edge>
     <edge id="D1C1" from="D1" to="C1" name="Middle Street" priority="2">
@@ -477,7 +477,7 @@
     <edge id="D1D2" from="D1" to="D2" name="Avenue D" priority="1">
         <lane id="D1D2_0" index="0" speed="13.89" length="115.60" shape="451.60,117.20 451.60,232.80"/>
     </edge>
-    <edge id="D1E1" from="D1" to="E1" name="Middle Street" priority="2">
+    <edge id="D1E1" from="D1" to="E1" name="Middle Street east approach" priority="2">
         <lane id="D1E1_0" index="0" speed="13.89" length="142.80" shape="457.20,108.40 600.00,108.40"/>
     </edge>
     <edge id="D2C2" from="D2" to="C2" name="North Street" priority="2">
@@ -486,25 +486,25 @@
     <edge id="D2D1" from="D2" to="D1" name="Avenue D" priority="1">
         <lane id="D2D1_0" index="0" speed="13.89" length="115.60" shape="448.40,232.80 448.40,117.20"/>
     </edge>
-    <edge id="D2E2" from="D2" to="E2" name="North Street" priority="2">
+    <edge id="D2E2" from="D2" to="E2" name="North Street east approach" priority="2">
         <lane id="D2E2_0" index="0" speed="13.89" length="142.80" shape="457.20,238.40 600.00,238.40"/>
     </edge>
-    <edge id="E0D0" from="E0" to="D0" name="South Street" priority="2">
+    <edge id="E0D0" from="E0" to="D0" name="South Street east approach" priority="2">
         <lane id="E0D0_0" index="0" speed="13.89" length="142.80" shape="600.00,1.60 457.20,1.60"/>
     </edge>
-    <edge id="E1D1" from="E1" to="D1" name="Middle Street" priority="2">
+    <edge id="E1D1" from="E1" to="D1" name="Middle Street east approach" priority="2">
         <lane id="E1D1_0" index="0" speed="13.89" length="142.80" shape="600.00,111.60 457.20,111.60"/>
     </edge>
-    <edge id="E2D2" from="E2" to="D2" name="North Street" priority="2">
+    <edge id="E2D2" from="E2" to="D2" name="North Street east approach" priority="2">
         <lane id="E2D2_0" index="0" speed="13.89" length="142.80" shape="600.00,241.60 457.20,241.60"/>
     </edge>
-    <edge id="W0A0" from="W0" to="A0" name="South Street" priority="2">
+    <edge id="W0A0" from="W0" to="A0" name="South Street west approach" priority="2">
         <lane id="W0A0_0" index="0" speed="13.89" length="142.80" shape="-150.00,-1.60 -7.20,-1.60"/>
     </edge>
-    <edge id="W1A1" from="W1" to="A1" name="Middle Street" priority="2">
+    <edge id="W1A1" from="W1" to="A1" name="Middle Street west approach" priority="2">
         <lane id="W1A1_0" index="0" speed="13.89" length="142.80" shape="-150.00,108.40 -7.20,108.40"/>
     </edge>
-    <edge id="W2A2" from="W2" to="A2" name="North Street" priority="2">
+    <edge id="W2A2" from="W2" to="A2" name="North Street west approach" priority="2">
         <lane id="W2A2_0" index="0" speed="13.89" length="142.80" shape="-150.00,238.40 -7.20,238.40"/>
     </edge>
 

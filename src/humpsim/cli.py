@@ -638,10 +638,13 @@ def _print_network(network: dict) -> None:
     print("\nnetwork (sumo edge data; network_*.csv):")
     print(table.to_string(float_format="{:.4g}".format, na_rep="-"))
     share = moved["share_left_humped_streets"]
+    # Edge counts, not routes: a vehicle still on its way at the end counts on the edges it
+    # reached only, so a change here is not by itself traffic that took another route
+    # (that is the route choice line's, from the routes driven).
     print(
         f"humped edges: {moved['humped_baseline_vehicles']} -> {moved['humped_vehicles']} "
-        "vehicles"
-        + ("" if share is None else f" ({100 * share:.1f} % left)")
+        "vehicles counted"
+        + ("" if share is None else f" ({-100 * share:+.1f} %)")
         + f"; {moved['edges_gaining_vehicles']} other edges gained "
         f"{moved['vehicles_gained_elsewhere']} vehicles"
     )
