@@ -8,6 +8,7 @@ the kinematics of braking and re-accelerating, written out here independently of
 
 from __future__ import annotations
 
+import importlib.util
 import json
 import xml.etree.ElementTree as ET
 from pathlib import Path
@@ -177,14 +178,24 @@ def test_a_series_of_humps_costs_what_the_motion_between_them_costs():
     )
 
 
-def bypass_scenario(tmp_path, name, humps, routing_table="", route_file=False, car="steady"):
+def bypass_scenario(
+    tmp_path,
+    name,
+    humps,
+    routing_table="",
+    route_file=False,
+    car="steady",
+    net=BYPASS,
+    duration_s=400,
+    vehicles_per_hour=120,
+):
     """A bypass scenario: ``humps`` test humps evenly along AB (585.6 m), both ways, and
     cars at exactly the limit (speedFactor 1, speedDev 0: every car sees the same times)
     from W to E."""
     humps_path = tmp_path / f"{name}.humps.add.xml"
     spacing_m = 585.6 / humps
     hump_files.place_command(
-        BYPASS,
+        net,
         ["AB"],
         spacing_m,
         HUMP["profile_name"],
@@ -203,10 +214,10 @@ def bypass_scenario(tmp_path, name, humps, routing_table="", route_file=False, c
             '    <flow id="fixed" type="fixed" route="main" begin="0" end="300" period="30"'
             ' departSpeed="max"/>\n</routes>\n'
         )
-        demand = f'[sumo]\nnet = "{BYPASS}"\nroute_files = ["{routes}"]\n'
+        demand = f'[sumo]\nnet = "{net}"\nroute_files = ["{routes}"]\n'
     else:
         demand = f"""[sumo]
-net = "{BYPASS}"
+net = "{net}"
 
 [vtypes.steady]
 vClass = "passenger"
@@ -216,12 +227,12 @@ speedDev = 0
 [[demand.flow]]
 id = "through"
 edges = ["WA", "BE"]
-vehicles_per_hour = 120
+vehicles_per_hour = {vehicles_per_hour}
 mix = {{ {car} = 1.0 }}
 """
     path = tmp_path / f"{name}.toml"
     path.write_text(
-        f'name = "{name}"\nduration_s = 400\n\n[humps]\nfile = "{humps_path}"\n\n'
+        f'name = "{name}"\nduration_s = {duration_s}\n\n[humps]\nfile = "{humps_path}"\n\n'
         f'[driver]\nmodel = "{ROUTING_TEST_MODEL}"\n\n'
         f"[corridor]\nedges = {MAIN_ROUTE.split()!r}\n\n{routing_table}\n{demand}".replace("'", '"')
     )
@@ -444,3 +455,233 @@ def test_a_cached_baseline_keeps_its_routes(tmp_path):
         again.out_dir / "route_choice.csv"
     ).read_text()
     assert set(routes_taken(again.out_dir, "baseline")) == {MAIN_ROUTE}
+
+
+# --- dispersed route choice: [routing] choice = "logit" (traffic/logit_routes.py) ----------
+
+THETA_PER_S = 0.1
+DISCOMFORT_S_PER_G = 10.0
+
+
+def logit_table(theta=THETA_PER_S, discomfort=DISCOMFORT_S_PER_G, hump_aware=True):
+    return (
+        f'[routing]\nchoice = "logit"\nhump_aware = {str(hump_aware).lower()}\n'
+        f"logit_theta_per_s = {theta}\ndiscomfort_s_per_g = {discomfort}\n"
+        "route_alternatives = 2\nadapt_to_traffic = false\n"
+    )
+
+
+def felt_at_hump_g():
+    """What the median car feels at the test hump: the driver model's envelope (the ride
+    model's peak response, running maximum over speed) at its crossing speed."""
+    model = drivers.driver_model(ROUTING_TEST_MODEL)
+    profile = make_profile("sinusoidal", HUMP["height_m"], HUMP["length_m"])
+    car = get_vehicle("passenger")
+    crossing_kmh = min(model.median_crossing_speed_kmh(profile, car), 50.0)
+    envelope = drivers.acceleration_envelope(profile, car, metric=model.response_metric)
+    return float(np.interp(crossing_kmh, envelope.speeds_kmh, envelope.envelope_g))
+
+
+def routed(tmp_path, name, humps, table, net=BYPASS, vehicles_per_hour=2400, duration_s=3600):
+    """The logit chain on a bypass scenario without simulating it: the drawn routes of each
+    run, and duarouter's alternatives (costs and probabilities) of the hump run."""
+    from humpsim.traffic import logit_routes
+
+    path = bypass_scenario(
+        tmp_path,
+        name,
+        humps,
+        table,
+        net=net,
+        duration_s=duration_s,
+        vehicles_per_hour=vehicles_per_hour,
+    )
+    scenario = scenario_files.load_scenario(path)
+    network = hump_files.load_net(scenario.net)
+    placed = scenario_files.read_scenario_humps(scenario, network)
+    out = tmp_path / f"sumo-{name}"
+    out.mkdir()
+    result = logit_routes.route_demand(scenario, network, placed, out)
+    drawn = {
+        run: [v.find("route").get("edges") for v in ET.parse(p).getroot().iter("vehicle")]
+        for run, p in result["routes"].items()
+    }
+    alternatives = logit_routes.read_alternatives(out / "humps.logit.passenger.alt.xml")
+    return drawn, alternatives, result
+
+
+def hand_logit_parallel_share(humps, theta=THETA_PER_S, discomfort=DISCOMFORT_S_PER_G):
+    """The share of cars at the limit that take the parallel street, by hand: the logit of
+    the two routes' generalised costs, the main street's free-flow time plus per hump the
+    time lost (the kinematics) and the discomfort weight times what the median car feels."""
+    main_s = free_flow_time_s(MAIN_LANES, 0) + humps * (
+        expected_hump_cost_s() + discomfort * felt_at_hump_g()
+    )
+    parallel_s = free_flow_time_s(PARALLEL_LANES, PARALLEL_MINOR_LINKS)
+    return 1.0 / (1.0 + np.exp(-theta * (main_s - parallel_s))), main_s, parallel_s
+
+
+def test_logit_shares_are_the_logit_formula():
+    from humpsim.traffic.logit_routes import logit_shares
+
+    # By hand: routes of 60, 70 and 80 s at theta 0.1/s: weights 1, e^-1, e^-2.
+    weights = np.array([1.0, np.exp(-1.0), np.exp(-2.0)])
+    assert logit_shares([60.0, 70.0, 80.0], 0.1) == pytest.approx(weights / weights.sum())
+    # Only differences count; equal costs share equally.
+    assert logit_shares([1000.0, 1000.0], 0.3) == pytest.approx([0.5, 0.5])
+
+
+@pytest.mark.parametrize("humps", [2, 3, 4])
+def test_logit_diversion_is_the_hand_computed_logit_share(tmp_path, humps):
+    share, main_s, parallel_s = hand_logit_parallel_share(humps)
+    assert 0.05 < share < 0.95  # a partial diversion, neither none nor all
+    drawn, alternatives, _ = routed(tmp_path, f"logit{humps}", humps, logit_table())
+    # duarouter's costs are the hand-computed ones, and its probabilities their logit.
+    # 0.01 s: duarouter writes costs with 2 decimals (the network's lengths have 2 too);
+    # 2e-4: a 0.005 s change of a cost moves the share by theta p (1 - p) 0.005 s < 1e-4.
+    vehicle = alternatives[0]
+    costs = {edges: cost for edges, cost, _ in vehicle["routes"]}
+    assert costs[MAIN_ROUTE] == pytest.approx(main_s, abs=0.01)
+    assert costs[PARALLEL_ROUTE] == pytest.approx(parallel_s, abs=0.01)
+    probability = {edges: p for edges, _, p in vehicle["routes"]}
+    assert probability[PARALLEL_ROUTE] == pytest.approx(share, abs=2e-4)
+    # The drawn routes: the share of about 2400 cars within 4 binomial standard errors.
+    taken = drawn["humps"]
+    n = len(taken)
+    assert n > 2000
+    observed = taken.count(PARALLEL_ROUTE) / n
+    assert observed == pytest.approx(
+        probability[PARALLEL_ROUTE], abs=4 * np.sqrt(share * (1 - share) / n)
+    )
+    # Without humps (the baseline) the same logit of the free-flow times: 13.9 s of detour.
+    baseline_share = 1.0 / (
+        1.0 + np.exp(THETA_PER_S * (parallel_s - free_flow_time_s(MAIN_LANES, 0)))
+    )
+    observed = drawn["baseline"].count(PARALLEL_ROUTE) / n
+    assert observed == pytest.approx(
+        baseline_share, abs=4 * np.sqrt(baseline_share * (1 - baseline_share) / n)
+    )
+    # Common random numbers: nobody takes the main street with humps who left it without.
+    moved_back = sum(
+        b == PARALLEL_ROUTE and h == MAIN_ROUTE for b, h in zip(drawn["baseline"], taken)
+    )
+    assert moved_back == 0
+
+
+def test_logit_diversion_rises_smoothly_with_the_hump_count(tmp_path):
+    shares = []
+    # up to four humps, 146 m apart or more: room to get back to 50 km/h between them, so
+    # each costs what an isolated hump costs (hand_logit_parallel_share)
+    for humps in (1, 2, 3, 4):
+        drawn, alternatives, _ = routed(
+            tmp_path, f"count{humps}", humps, logit_table(), vehicles_per_hour=120
+        )
+        probability = dict((e, p) for e, _, p in alternatives[0]["routes"])
+        shares.append(probability[PARALLEL_ROUTE])
+    steps = np.diff(shares)
+    assert (steps > 0).all()
+    # no all-or-nothing jump: each added hump (about 7.4 s of cost at theta 0.1/s) moves
+    # the share by at most a logit's steepest slope, theta/4 per second of cost
+    per_hump_s = expected_hump_cost_s() + DISCOMFORT_S_PER_G * felt_at_hump_g()
+    assert (steps <= THETA_PER_S / 4 * per_hump_s + 1e-9).all()
+    # 2e-4: costs written with 2 decimals, as above
+    assert shares == pytest.approx(
+        [hand_logit_parallel_share(n)[0] for n in (1, 2, 3, 4)], abs=2e-4
+    )
+
+
+def bypass_variant(tmp_path, offset_m):
+    """The bypass network with its parallel street ``offset_m`` [m] north of the main
+    street (40 m in networks/bypass.net.xml), built by the networks' own builder."""
+    spec = importlib.util.spec_from_file_location(
+        "build_networks", ROOT / "networks" / "build_networks.py"
+    )
+    builder = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(builder)
+    builder.BYPASS_NODES_M = builder.BYPASS_NODES_M | {
+        "PA": (0.0, offset_m),
+        "PB": (600.0, offset_m),
+        "N1": (0.0, offset_m + 100.0),
+        "N2": (600.0, offset_m + 100.0),
+    }
+    out = tmp_path / f"bypass-{offset_m:g}"
+    return builder.build_bypass(out)
+
+
+def test_logit_diversion_falls_smoothly_as_the_detour_grows(tmp_path):
+    shares, detours = [], []
+    for offset_m in (40.0, 80.0, 120.0, 160.0):
+        net = bypass_variant(tmp_path, offset_m)
+        _, alternatives, _ = routed(
+            tmp_path, f"detour{offset_m:g}", 4, logit_table(), net, vehicles_per_hour=120
+        )
+        costs = {e: c for e, c, _ in alternatives[0]["routes"]}
+        probability = {e: p for e, _, p in alternatives[0]["routes"]}
+        detours.append(costs[PARALLEL_ROUTE])
+        shares.append(probability[PARALLEL_ROUTE])
+        # each the logit of its own two costs; 2e-4: duarouter writes the costs with 2
+        # decimals, and a 0.005 s change moves the share by theta p (1 - p) 0.005 s < 1e-4
+        expected = 1 / (1 + np.exp(-THETA_PER_S * (costs[MAIN_ROUTE] - costs[PARALLEL_ROUTE])))
+        assert probability[PARALLEL_ROUTE] == pytest.approx(expected, abs=2e-4)
+    # 80 m more offset is 5.8 s more detour each time: the share falls, by no more than the
+    # logit's steepest slope allows
+    assert (np.diff(detours) > 5.0).all()
+    steps = np.diff(shares)
+    assert (steps < 0).all()
+    assert (-steps <= THETA_PER_S / 4 * np.diff(detours) + 1e-9).all()
+    assert 0.02 < shares[-1] < shares[0] < 0.98
+
+
+def test_a_harsher_hump_repels_more_than_its_delay(tmp_path):
+    # The discomfort weight adds to the hump's time cost: more diversion at the same delay.
+    _, timed, _ = routed(
+        tmp_path, "time-only", 3, logit_table(discomfort=0.0), vehicles_per_hour=120
+    )
+    _, felt, _ = routed(tmp_path, "felt", 3, logit_table(), vehicles_per_hour=120)
+
+    def share(alternatives):
+        return dict((e, p) for e, _, p in alternatives[0]["routes"])[PARALLEL_ROUTE]
+
+    assert share(felt) > share(timed)
+    assert share(timed) == pytest.approx(hand_logit_parallel_share(3, discomfort=0.0)[0], abs=2e-4)
+
+
+def test_logit_choice_in_a_run_drives_the_drawn_routes_and_reports_who_left(tmp_path):
+    path = bypass_scenario(tmp_path, "run", 3, logit_table(), duration_s=600, vehicles_per_hour=600)
+    out = run_scenario(path, tmp_path / "out", progress=False, plots=False).out_dir
+    for run in ("baseline", "humps"):
+        drawn = {
+            v.get("id"): v.find("route").get("edges")
+            for v in ET.parse(out / "sumo" / f"{run}.routes.rou.xml").getroot().iter("vehicle")
+        }
+        driven = {
+            v.get("id"): v.find("route").get("edges")
+            for v in ET.parse(out / "sumo" / f"{run}.vehroutes.xml").getroot().iter("vehicle")
+        }
+        assert len(driven) > 50
+        assert all(drawn[v] == edges for v, edges in driven.items())
+    summary = json.loads((out / "run.json").read_text())["routing"]
+    assert summary["choice"] == "logit"
+    assert summary["logit"]["duarouter_calls"] == 2 + 2  # two passes, a draw per run
+    streets = pd.read_csv(out / "route_choice_streets.csv").set_index("street")
+    main = streets.loc["(unnamed) A - B"]
+    base = routing.read_vehroutes(out / "sumo" / "baseline.vehroutes.xml").set_index("vehicle_id")
+    humps = routing.read_vehroutes(out / "sumo" / "humps.vehroutes.xml").set_index("vehicle_id")
+    both = base.index.intersection(humps.index)
+    left = [v for v in both if "AB" in base.route[v].split() and "AB" not in humps.route[v].split()]
+    assert main.left_vehicles == len(left) > 0
+    assert main.share_left == pytest.approx(len(left) / main.baseline_vehicles)
+    moved = summary["left_for_other_routes"]
+    assert moved["vehicles"] == len(left)
+    assert f"{len(left)} of the {moved['of']} that drove them without humps left for other " in (
+        routing.describe(summary)
+    )
+
+
+def test_a_street_without_alternative_has_nobody_left_for_other_routes(tmp_path):
+    # The fixed route of the route file: unfinished vehicles are not counted as left.
+    path = bypass_scenario(tmp_path, "fixed", 4, "[routing]\nhump_aware = true\n", route_file=True)
+    out = run_scenario(path, tmp_path / "out", progress=False, plots=False).out_dir
+    summary = json.loads((out / "run.json").read_text())["routing"]
+    assert summary["left_for_other_routes"]["vehicles"] == 0
+    assert "0 of the" in routing.describe(summary)

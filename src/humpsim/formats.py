@@ -485,8 +485,9 @@ class RoutingTable(_Table):
     )
     route_alternatives: int = _field(
         3,
-        "routes per vehicle to choose from at most: free-flow fastest, fastest by "
-        "generalised cost, and more by randomly disturbed costs (choice = logit)",
+        "routes per vehicle to choose from at most: free-flow fastest, fastest around the "
+        "humps, fastest by generalised cost, and more by randomly disturbed costs "
+        "(choice = logit)",
         ge=2,
         le=10,
     )

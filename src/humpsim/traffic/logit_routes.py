@@ -22,15 +22,19 @@ are left to SUMO as before), every call with the scenario's seed:
 
 1. duarouter on the flows at free flow: draws the departures (a flow becomes vehicles) and
    the free-flow fastest route of each: the first alternative.
-2. The same with the edges' generalised costs (free-flow time plus, per hump, the median
+2. The same with every humped edge :data:`AVOID_HUMPS_PENALTY_S` slower: the fastest route
+   around the humps, added when new. It is in the choice set whatever the humps cost, so
+   the share that takes it grows from nothing as the humps' cost grows, without the jump
+   of a route that joins the set only once it is the best.
+3. The same with the edges' generalised costs (free-flow time plus, per hump, the median
    driver's time lost and ``discomfort_s_per_g`` times what it feels,
-   :func:`~humpsim.traffic.routing.edge_hump_costs_s`): the fastest route around the
-   humps, added when new.
-3. ``route_alternatives - 2`` more calls with the generalised costs disturbed per edge by
+   :func:`~humpsim.traffic.routing.edge_hump_costs_s`): the best route (through some of
+   the humps, or around them), added when new (``route_alternatives`` >= 3).
+4. ``route_alternatives - 3`` more calls with the generalised costs disturbed per edge by
    a random factor in [1, :data:`ALTERNATIVES_RANDOM_FACTOR`) (``--weights.random-factor``):
-   other routes near the best (the other parallel street), each added when new, up to
+   other routes near the best (another parallel street), each added when new, up to
    ``route_alternatives`` per vehicle.
-4. With the alternatives fixed (``--skip-new-routes``), the logit probabilities and each
+5. With the alternatives fixed (``--skip-new-routes``), the logit probabilities and each
    vehicle's draw: once at free flow (the baseline's routes) and once with the generalised
    costs (the hump run's, with ``hump_aware``). Both calls draw from the same seed over the
    same alternatives, so a vehicle keeps its route unless the humps made it less likely
@@ -68,6 +72,11 @@ ALTERNATIVES_RANDOM_FACTOR = 1.5
 """duarouter's ``--weights.random-factor`` in the passes that look for further alternatives:
 each edge's cost drawn anew in [1, 1.5) times its generalised cost (large enough to find the
 second parallel street of a grid, small enough not to wander)."""
+
+AVOID_HUMPS_PENALTY_S = 1e4
+"""Time [s] added to each humped edge in the pass that looks for the route around the humps:
+more than any detour in a town, so the route found crosses the fewest humped edges there
+are (none where it can), the fastest such."""
 
 WEIGHTS_END_S = 1e9
 """End [s] of the loaded cost interval: every departure lies inside it."""
@@ -144,13 +153,19 @@ def route_demand(
         weights = write_weight_file(
             sumo_dir / f"{tag}.edge-costs.xml", net, costs, scenario.begin_s, WEIGHTS_END_S
         )
+        avoiding = write_weight_file(
+            sumo_dir / f"{tag}.avoid-humps.xml",
+            net,
+            {edge: AVOID_HUMPS_PENALTY_S for edge in costs},
+            scenario.begin_s,
+            WEIGHTS_END_S,
+        )
+        passes = [[], ["-w", str(avoiding)], ["-w", str(weights)]]
+        random = ["-w", str(weights), "--weights.random-factor", f"{ALTERNATIVES_RANDOM_FACTOR:g}"]
         alternatives = demand
         for k in range(routing.route_alternatives):
             found = sumo_dir / f"{tag}.pass{k}.alt.xml"
-            extra = [] if k == 0 else ["-w", str(weights)]
-            if k >= 2:
-                extra += ["--weights.random-factor", f"{ALTERNATIVES_RANDOM_FACTOR:g}"]
-            _duarouter(scenario, alternatives, extra, os.devnull, found)
+            _duarouter(scenario, alternatives, passes[k] if k < 3 else random, os.devnull, found)
             calls += 1
             alternatives = found
         for run in RUNS:

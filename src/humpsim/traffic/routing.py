@@ -99,8 +99,9 @@ class Routing:
         (:func:`hump_discomfort_g`); ``choice = "logit"`` only.
     route_alternatives : int
         Routes per vehicle to choose from at most (duarouter's ``--max-alternatives``):
-        the free-flow fastest, the fastest by generalised cost, and the fastest by
-        randomly disturbed generalised costs (``choice = "logit"``).
+        the free-flow fastest, the fastest around the humps, the fastest by generalised
+        cost, and the fastest by randomly disturbed generalised costs
+        (``choice = "logit"``, :mod:`.logit_routes`).
     configured : bool
         The scenario has a ``[routing]`` table: route choice is part of the study, and
         the routes both runs took are reported (:func:`write_route_choice`).
