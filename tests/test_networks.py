@@ -178,10 +178,24 @@ def test_corridor_simulation_delivers_every_vehicle(tmp_path):
             assert free_flow_s / 1.3 < seconds < 2 * free_flow_s
 
 
-@pytest.mark.parametrize("name", ["corridor", "grid", "bypass"])
+@pytest.mark.parametrize("name", ["corridor", "grid", "bypass", "residential"])
 def test_rebuild_matches_checked_in_network(tmp_path, name):
     builder = getattr(_load_builder(), f"build_{name}")
     rebuilt = builder(tmp_path)
     for plain in (f"{name}.nod.xml", f"{name}.edg.xml"):
         assert (tmp_path / plain).read_bytes() == (NETWORKS_DIR / plain).read_bytes()
     assert _edge_table(rebuilt) == _edge_table(NETWORKS_DIR / f"{name}.net.xml")
+
+
+def test_residential_streets_are_named_and_the_detours_are_as_built():
+    # The per-street outputs rest on SUMO's edge names; the docs quote the detours.
+    net = sumolib.net.readNet(str(NETWORKS_DIR / "residential.net.xml"))
+    names = {e.getID(): e.getName() for e in net.getEdges()}
+    assert names["A1B1"] == names["B1A1"] == "Middle Street"
+    assert names["W1A1"] == "Middle Street west approach"
+    assert names["A0A1"] == "Avenue A"
+    y = {n.getID(): n.getCoord()[1] for n in net.getNodes()}
+    # around Middle Street by South Street: down and back up an avenue, 2 x 110 m; by
+    # North Street 2 x 130 m
+    assert 2 * (y["A1"] - y["A0"]) == pytest.approx(220.0)
+    assert 2 * (y["A2"] - y["A1"]) == pytest.approx(260.0)
