@@ -428,6 +428,9 @@ def test_route_choice_counts_vehicles_per_route_and_origin_destination():
         ("[routing]\nhump_aware = 1\n", "routing.hump_aware: input should be a valid boolean"),
         ("[routing]\nrerouting_period_s = 0\n", "routing.rerouting_period_s: input should be"),
         ("[routing]\nreroute = true\n", "routing.reroute: unknown field"),
+        ('[routing]\nchoice = "best"\n', "routing.choice: input should be 'fastest' or 'logit'"),
+        ("[routing]\nlogit_theta_per_s = 0\n", "routing.logit_theta_per_s: input should be"),
+        ("[routing]\nroute_alternatives = 1\n", "routing.route_alternatives: input should be"),
     ],
 )
 def test_bad_routing_tables_are_one_line_errors(tmp_path, table, message):

@@ -162,19 +162,18 @@ def route_demand(
         )
         passes = [[], ["-w", str(avoiding)], ["-w", str(weights)]]
         random = ["-w", str(weights), "--weights.random-factor", f"{ALTERNATIVES_RANDOM_FACTOR:g}"]
-        alternatives = demand
-        for k in range(routing.route_alternatives):
+        alternatives = sumo_dir / f"{tag}.pass0.alt.xml"
+        _duarouter(scenario, demand, passes[0], os.devnull, alternatives)
+        calls += 1
+        if next(ET.parse(alternatives).getroot().iter("vehicle"), None) is None:
+            continue  # a rare class's flows drew no departure in the window
+        for k in range(1, routing.route_alternatives):
             found = sumo_dir / f"{tag}.pass{k}.alt.xml"
             _duarouter(scenario, alternatives, passes[k] if k < 3 else random, os.devnull, found)
             calls += 1
             alternatives = found
-        for run in RUNS:
-            costed = run == "humps" and routing.hump_aware
-            routes = sumo_dir / f"{run}.{tag}.rou.xml"
-            extra = ["--skip-new-routes", *(["-w", str(weights)] if costed else [])]
-            _duarouter(scenario, alternatives, extra, routes, sumo_dir / f"{run}.{tag}.alt.xml")
-            calls += 1
-            parts[run].append(routes)
+        _draw(scenario, routing, alternatives, weights, sumo_dir, tag, parts)
+        calls += len(RUNS)
     routed = {run: _merge(parts[run], sumo_dir / f"{run}.routes.rou.xml") for run in RUNS}
     return {
         "routes": routed,
@@ -182,6 +181,18 @@ def route_demand(
         "duarouter_calls": calls,
         "duarouter_s": time.perf_counter() - started,
     }
+
+
+def _draw(scenario, routing, alternatives, weights, sumo_dir, tag, parts):
+    """Each run's logit probabilities over the fixed ``alternatives`` and each vehicle's draw
+    (the baseline's at free flow, the hump run's by generalised cost with ``hump_aware``),
+    appended to ``parts``."""
+    for run in RUNS:
+        costed = run == "humps" and routing.hump_aware
+        routes = sumo_dir / f"{run}.{tag}.rou.xml"
+        extra = ["--skip-new-routes", *(["-w", str(weights)] if costed else [])]
+        _duarouter(scenario, alternatives, extra, routes, sumo_dir / f"{run}.{tag}.alt.xml")
+        parts[run].append(routes)
 
 
 def _duarouter(scenario, routes, extra, output, alternatives_output):

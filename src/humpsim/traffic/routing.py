@@ -413,18 +413,26 @@ def street_diversion(
     def streets(route):
         return {street_of.get(e, e) for e in route.split()}
 
-    before = {v: streets(base[v]) for v in common}
-    after = {v: streets(humps[v]) for v in common}
+    users: dict[str, list[set]] = {}  # street -> [vehicles without humps, with humps]
+    went: dict[str, dict[str, int]] = {}  # street left -> street taken instead -> vehicles
+    for v in common:
+        before, after = streets(base[v]), streets(humps[v])
+        for street in before | after:
+            used = users.setdefault(street, [set(), set()])
+            if street in before:
+                used[0].add(v)
+            if street in after:
+                used[1].add(v)
+        for street in before - after:
+            instead = went.setdefault(street, {})
+            for other in after - before:
+                instead[other] = instead.get(other, 0) + 1
     humped_streets = {street_of.get(e, e) for e in humped}
     rows = []
-    for street in sorted(set().union(*before.values(), *after.values())):
-        used_before = {v for v in common if street in before[v]}
-        used_after = {v for v in common if street in after[v]}
+    for street in sorted(users):
+        used_before, used_after = users[street]
         left = used_before - used_after
-        went: dict[str, int] = {}
-        for v in left:
-            for other in after[v] - before[v]:
-                went[other] = went.get(other, 0) + 1
+        instead = went.get(street, {})
         rows.append(
             {
                 "street": street,
@@ -437,7 +445,7 @@ def street_diversion(
                 "joined_vehicles": len(used_after - used_before),
                 "went_to": "; ".join(
                     f"{name} {n}"
-                    for name, n in sorted(went.items(), key=lambda kv: (-kv[1], kv[0]))
+                    for name, n in sorted(instead.items(), key=lambda kv: (-kv[1], kv[0]))
                 ),
             }
         )
