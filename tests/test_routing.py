@@ -681,10 +681,22 @@ def test_logit_choice_in_a_run_drives_the_drawn_routes_and_reports_who_left(tmp_
     )
 
 
-def test_a_street_without_alternative_has_nobody_left_for_other_routes(tmp_path):
-    # The fixed route of the route file: unfinished vehicles are not counted as left.
+def test_a_street_without_alternative_has_nobody_left_for_other_routes(tmp_path, capsys):
+    # The fixed route of the route file, cars departing until the end: those still on their
+    # way are not counted as left, in run.json or on the terminal.
+    from cli_helpers import run
+
     path = bypass_scenario(tmp_path, "fixed", 4, "[routing]\nhump_aware = true\n", route_file=True)
-    out = run_scenario(path, tmp_path / "out", progress=False, plots=False).out_dir
-    summary = json.loads((out / "run.json").read_text())["routing"]
-    assert summary["left_for_other_routes"]["vehicles"] == 0
-    assert "0 of the" in routing.describe(summary)
+    routes = tmp_path / "fixed.rou.xml"
+    routes.write_text(routes.read_text().replace('end="300"', 'end="400"'))
+    code, stdout, _ = run(["run", str(path), "--out", str(tmp_path / "out"), "--no-plots"], capsys)
+    assert code == 0
+    summary = json.loads((tmp_path / "out" / "run.json").read_text())["routing"]
+    moved = summary["left_for_other_routes"]
+    assert moved["vehicles"] == 0 and moved["of"] > 5
+    assert moved["not_arrived"] > 0  # the last cars were still on the main street
+    lines = stdout.splitlines()
+    (choice,) = [line for line in lines if line.startswith("route choice:")]
+    assert f"0 of the {moved['of']} that drove them without humps left for other routes" in choice
+    (counts,) = [line for line in lines if line.startswith("humped edges:")]
+    assert "vehicles counted" in counts and "left" not in counts
