@@ -231,16 +231,14 @@ def _selected_rows(path, frame, survey) -> np.ndarray:
     return keep
 
 
-def _headways_s(path, frame, direction) -> np.ndarray | None:
-    """Headway [s] of each row to the previous vehicle in its direction, from a headway_s
-    column or passing times (seconds, or date-times); None when neither is given."""
-    if "headway_s" in frame.columns:  # blank: no vehicle ahead seen, a free-flowing one
-        return _numbers(path, frame, "headway_s", blank=np.inf)
+def _passing_s(path, frame) -> np.ndarray | None:
+    """Passing time [s] of each row from a ``time`` column (seconds, or date-times counted
+    from the first), None without one; ValueError naming the first row that is neither."""
     if "time" not in frame.columns:
         return None
     seconds = pd.to_numeric(frame["time"], errors="coerce")
     if seconds.isna().any():
-        stamps = pd.to_datetime(frame["time"], errors="coerce")
+        stamps = pd.to_datetime(frame["time"], errors="coerce", utc=True)
         if stamps.isna().any():
             row = int(np.flatnonzero(stamps.isna().to_numpy())[0])
             raise ValueError(
@@ -248,21 +246,29 @@ def _headways_s(path, frame, direction) -> np.ndarray | None:
                 f"{frame['time'].iloc[row]!r}"
             )
         seconds = (stamps - stamps.min()).dt.total_seconds()
-    times = pd.DataFrame({"t": seconds.to_numpy(dtype=float), "d": direction})
-    ordered = times.sort_values("t", kind="stable")
-    gaps = ordered.groupby("d", sort=False)["t"].diff()
+    return seconds.to_numpy(dtype=float)
+
+
+def _headways_s(path, frame, direction, passing_s) -> np.ndarray | None:
+    """Headway [s] of each row to the previous vehicle in its direction, from a headway_s
+    column (a blank: no vehicle ahead seen, a free-flowing one) or the passing times; None
+    when neither is given."""
+    if "headway_s" in frame.columns:
+        return _numbers(path, frame, "headway_s", blank=np.inf)
+    if passing_s is None:
+        return None
+    times = pd.DataFrame({"t": passing_s, "d": direction})
+    gaps = times.sort_values("t", kind="stable").groupby("d", sort=False)["t"].diff()
     return gaps.reindex(times.index).fillna(np.inf).to_numpy()
 
 
-def _flow_veh_h(path, frame, headways) -> float | None:
-    """Vehicles per hour of a per-vehicle file's rows: from their passing times (count over
-    the time they span), else from their mean headway; None without either."""
-    if "time" in frame.columns and len(frame) > 2:
-        seconds = pd.to_numeric(frame["time"], errors="coerce")
-        if seconds.isna().any():
-            seconds = (pd.to_datetime(frame["time"]) - pd.Timestamp(0)).dt.total_seconds()
-        span = float(seconds.max() - seconds.min())
-        return 3600.0 * (len(frame) - 1) / span if span > 0 else None
+def _flow_veh_h(passing_s, headways) -> float | None:
+    """Vehicles per hour of a per-vehicle file's rows: their count over the time their
+    passing times span (a file of several days: give vehicles_per_hour), else from their
+    mean headway; None without either."""
+    if passing_s is not None and len(passing_s) > 2:
+        span = float(np.ptp(passing_s))
+        return 3600.0 * (len(passing_s) - 1) / span if span > 0 else None
     if headways is not None:
         finite = headways[np.isfinite(headways)]
         return 3600.0 / float(np.mean(finite)) if len(finite) and np.mean(finite) > 0 else None
@@ -279,12 +285,13 @@ def _per_vehicle(path, frame, survey, filters, base) -> list[SurveyData]:
     # headways between the vehicles of the selected rows only (one direction, one position)
     frame, speeds = frame[selected].reset_index(drop=True), speeds[selected]
     keep = np.ones(len(frame), dtype=bool)
-    direction = frame["direction"].astype(str).to_numpy() if "direction" in frame else None
-    headways = _headways_s(path, frame, direction if direction is not None else 0)
+    direction = frame["direction"].astype(str).to_numpy() if "direction" in frame else 0
+    passing_s = _passing_s(path, frame)
+    headways = _headways_s(path, frame, direction, passing_s)
     classes = _classes(path, frame, survey)
     flow = survey.vehicles_per_hour
     if flow is None:
-        flow = _flow_veh_h(path, frame, headways)
+        flow = _flow_veh_h(passing_s, headways)
     notes = []
     if headways is None:
         notes.append("no headway_s or time column: no free-flow (headway) filter")
