@@ -40,10 +40,12 @@ humpsim (traci)
 humpsim run, whole
     A whole ``humpsim run SCENARIO --no-plots --no-baseline-cache`` as a user runs it (start-up,
     baseline, hump run, ride evaluation, tables), in a subprocess, at the scenario's own step;
-    against plain sumo without outputs (target <= 2.3).
+    against what a user would run instead: plain sumo without humps plus the split-edge model,
+    both with the whole run's outputs (tripinfo, corridor FCD, edge data with emissions and
+    with noise on the humped streets), timed as their own variants (target <= 1.3).
 humpsim run, cached baseline
     The same with ``--baseline-cache`` holding the scenario's baseline already (filled once,
-    untimed): the baseline is read, not simulated (target <= 1.3).
+    untimed): the baseline is read, not simulated; against the split-edge run alone.
 
 Times are CPU seconds (user + system of the process and its children, so SUMO's own
 subprocess counts for traci and plain sumo) and wall seconds; the ratio is taken on CPU time,
@@ -91,6 +93,7 @@ import sumolib
 
 from humpsim.profiles import make_profile
 from humpsim.traffic import humps as hump_files
+from humpsim.traffic import network_outputs
 from humpsim.traffic import scenario as scenario_files
 from humpsim.traffic.network_outputs import meandata_paths
 from humpsim.traffic.simulate import run_window, still_running, sumo_command
@@ -103,8 +106,10 @@ SCENARIOS = {
 CITY_NET = ROOT / "networks" / "city.net.xml"
 CITY_HUMPS = ROOT / "scenarios" / "city.humps.add.xml"
 SPLIT_EDGE_TARGET_RATIO = 1.15  # the hump run over SUMO's split-edge model of the humps
-WHOLE_TARGET_RATIO = 2.3  # a whole humpsim run over plain sumo: two simulations, little else
-CACHED_TARGET_RATIO = 1.3  # the same with the baseline cached
+# A whole humpsim run over the two plain sumo runs a user would run instead (no humps; SUMO's
+# split-edge humps), with the same outputs; with a cached baseline, over the split-edge run.
+WHOLE_TARGET_RATIO = 1.3
+CACHED_TARGET_RATIO = 1.3
 
 # Output options of sumo_command, each followed by its value: removed for the "no outputs" run.
 _OUTPUT_OPTIONS = (
@@ -168,9 +173,10 @@ def place_city_humps(path=CITY_HUMPS):
 # --- plain sumo ------------------------------------------------------------------------------
 
 
-def plain_command(scenario, routes, out_dir, outputs):
-    """humpsim's sumo command line for ``scenario``, with or without its output options."""
-    command = sumo_command(scenario, routes, out_dir, "plain.")
+def plain_command(scenario, routes, out_dir, outputs, noise_edges=()):
+    """humpsim's sumo command line for ``scenario``, with or without its output options (with
+    them, noise on ``noise_edges``)."""
+    command = sumo_command(scenario, routes, out_dir, "plain.", noise_edges=noise_edges)
     if outputs:
         return command
     stripped, skip = [], False
@@ -202,8 +208,8 @@ def timed_process(command, what):
     return {"total_s": elapsed, "total_cpu_s": usage.ru_utime + usage.ru_stime}
 
 
-def run_plain(scenario, routes, out_dir, outputs):
-    command = plain_command(scenario, routes, out_dir, outputs)
+def run_plain(scenario, routes, out_dir, outputs, noise_edges=()):
+    command = plain_command(scenario, routes, out_dir, outputs, noise_edges)
     info = timed_process(command, "plain sumo")
     if outputs:
         info["vehicles"] = _count_trips(out_dir / "plain.tripinfo.xml")
@@ -344,10 +350,11 @@ def build_split_edge_model(scenario, net, humps, speeds_ms, routes, out_dir):
     return native, (rewrite(routes) if routes else None)
 
 
-def run_split_edge(native, routes, out_dir):
+def run_split_edge(native, routes, out_dir, noise_edges=()):
     """Plain sumo on the split-edge model (``native``, from :func:`build_split_edge_model`,
-    ``routes`` its rewritten generated demand), with the hump run's outputs."""
-    command = sumo_command(native, routes, out_dir, "native.")
+    ``routes`` its rewritten generated demand), with the hump run's outputs (and noise on
+    ``noise_edges``, edges of the split network)."""
+    command = sumo_command(native, routes, out_dir, "native.", noise_edges=noise_edges)
     return timed_process(command, "split-edge sumo")
 
 
@@ -638,28 +645,42 @@ def run_whole(scenario_file, out_dir, cache=None):
 
 
 def whole_table(results, names, cpu=True):
-    """The markdown table of whole runs against plain sumo without outputs (fastest of the
-    repeats), CPU seconds (``cpu``) or wall seconds."""
+    """The markdown table of whole runs against what a user would run instead (fastest of the
+    repeats), CPU seconds (``cpu``) or wall seconds: plain sumo without humps and SUMO's
+    split-edge model of the humps, both with the whole run's outputs (tripinfo, corridor FCD,
+    edge data with emissions and noise); with a cached baseline, the split-edge run alone."""
     unit, kind = ("cpu_s", "CPU s") if cpu else ("s", "wall s")
     lines = [
-        f"| scenario | step [s] | plain sumo {kind} (no outputs) | humpsim run {kind} "
-        f"| ratio (target <= {WHOLE_TARGET_RATIO}) | controllers, ride evaluation "
-        f"| with cached baseline {kind} | ratio (target <= {CACHED_TARGET_RATIO}) "
-        "| controller, ride evaluation |",
-        "|---|---:|---:|---:|---:|---:|---:|---:|---:|",
+        f"| scenario | step [s] | plain sumo {kind} (no outputs) | plain sumo {kind} (run's "
+        f"outputs) | split-edge sumo {kind} (run's outputs) | humpsim run {kind} "
+        f"| ratio to the two (target <= {WHOLE_TARGET_RATIO}) | ratio per repeat "
+        f"| controllers, ride evaluation | with cached baseline {kind} "
+        f"| ratio to split-edge (target <= {CACHED_TARGET_RATIO}) | controller, ride evaluation |",
+        "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
     ]
+    key = f"total_{unit}"
     for name in names:
         if (name, "whole") not in results:
             continue
-        plain = _fastest(results[name, "plain"], f"total_{unit}")
-        whole = _fastest_run(results[name, "whole"], f"total_{unit}")
-        cached = _fastest_run(results[name, "whole+cache"], f"total_{unit}")
+        plain = _fastest(results[name, "plain"], key)
+        plain_out = _fastest(results[name, "plain+run-outputs"], key)
+        split_out = _fastest(results[name, "split-edge+run-outputs"], key)
+        whole = _fastest_run(results[name, "whole"], key)
+        cached = _fastest_run(results[name, "whole+cache"], key)
+        paired = sorted(
+            w[key] / (p[key] + n[key])
+            for w, p, n in zip(
+                results[name, "whole"],
+                results[name, "plain+run-outputs"],
+                results[name, "split-edge+run-outputs"],
+            )
+        )
         step = scenario_files.load_scenario(SCENARIOS[name]).step_length_s
         lines.append(
-            f"| {name} | {step:g} | {plain:.2f} | {whole[f'total_{unit}']:.2f} "
-            f"| {whole[f'total_{unit}'] / plain:.2f} | {_shares(whole)} "
-            f"| {cached[f'total_{unit}']:.2f} | {cached[f'total_{unit}'] / plain:.2f} "
-            f"| {_shares(cached)} |"
+            f"| {name} | {step:g} | {plain:.2f} | {plain_out:.2f} | {split_out:.2f} "
+            f"| {whole[key]:.2f} | {whole[key] / (plain_out + split_out):.2f} "
+            f"| {' / '.join(f'{r:.2f}' for r in paired)} | {_shares(whole)} "
+            f"| {cached[key]:.2f} | {cached[key] / split_out:.2f} | {_shares(cached)} |"
         )
     return "\n".join(lines)
 
@@ -692,14 +713,16 @@ def benchmark(names, repeat, traci, work):
         counted = run_humpsim(SCENARIOS[name], routes, out_dir, "libsumo", count_steps=True)
         bare[name]["hump_vehicle_steps"] = counted["vehicle_steps"]
         net = hump_files.load_net(scenario.net)
+        humps = scenario_files.read_scenario_humps(scenario, net)
+        speeds = counted["mean_crossing_speed_ms"]
         native, native_routes = build_split_edge_model(
-            scenario,
-            net,
-            scenario_files.read_scenario_humps(scenario, net),
-            counted["mean_crossing_speed_ms"],
-            routes,
-            out_dir,
+            scenario, net, humps, speeds, routes, out_dir
         )
+        # A whole run's outputs: the hump run's and noise on the humped streets (both runs
+        # of `humpsim run` measure it there), on the split network's pieces of those edges.
+        noise = network_outputs.noise_edges(net, humps) if scenario.noise_output else []
+        pieces = split_edge_pieces(humps, speeds)
+        split_noise = [p[1] for e in noise for p in pieces.get(e, [(0.0, e, None)])]
         variants += [
             (
                 name,
@@ -720,6 +743,18 @@ def benchmark(names, repeat, traci, work):
                 name,
                 "split-edge",
                 lambda s=native, r=native_routes, o=out_dir: run_split_edge(s, r, o),
+            ),
+            (
+                name,
+                "plain+run-outputs",
+                lambda s=scenario, r=routes, o=out_dir, e=noise: run_plain(s, r, o, True, e),
+            ),
+            (
+                name,
+                "split-edge+run-outputs",
+                lambda s=native, r=native_routes, o=out_dir, e=split_noise: run_split_edge(
+                    s, r, o, e
+                ),
             ),
         ]
         if traci and name == "corridor":
@@ -934,8 +969,8 @@ def main(argv=None):
         print("\nThe same in wall-clock seconds:\n")
         print(table(results, args.scenario, cpu=False))
         print(
-            "\nA whole `humpsim run` (no plots) against plain sumo without outputs, at the "
-            "scenario's own step:\n"
+            "\nA whole `humpsim run` (no plots) against plain sumo without humps plus SUMO's "
+            "split-edge humps, both with the run's outputs, at the scenario's own step:\n"
         )
         print(whole_table(results, args.scenario, cpu=True))
         print()

@@ -160,7 +160,12 @@ class Sinusoidal(Profile):
     continuity: ClassVar[int] = 1
 
     def _z_inside(self, x):
-        return self.height_m / 2 * (1 - np.cos(2 * np.pi / self.length_m * x))
+        # In place, the same operations in the same order: the ride solver asks for millions
+        # of samples, and each temporary array of them cost half as much as the cosine.
+        z = np.multiply(2 * np.pi / self.length_m, x)
+        np.cos(z, out=z)
+        np.subtract(1, z, out=z)
+        return np.multiply(self.height_m / 2, z, out=z)
 
     def _inside(self, x):
         h, k = self.height_m, 2 * np.pi / self.length_m

@@ -833,34 +833,7 @@ def speed_traces(
     ``dt_s`` [s] from the front axle's arrival at the leading edge until the last axle has
     left the hump; the other axles follow the front one's path at their offsets."""
     offsets_m = vehicle.state_space().axle_offsets_m
-    positions, starts, row_lengths, n_exit = _trace_positions(
-        traces, profile.length_m + offsets_m.max(), dt_s, motion
-    )
-    # The path is non-decreasing, so each axle is on the hump for one run of samples.
-    crossing_of = np.repeat(np.arange(len(starts)), row_lengths)  # each sample's crossing
-    values, first, count = [], [], []
-    for offset_m in offsets_m:
-        shifted = positions - offset_m
-        on_hump = np.flatnonzero((shifted >= 0.0) & (shifted <= profile.length_m))
-        crossing = crossing_of[on_hump]
-        count_a = np.bincount(crossing, minlength=len(starts))
-        first_a = np.zeros(len(starts), dtype=np.int64)
-        has = count_a > 0
-        first_a[has] = on_hump[np.cumsum(count_a)[has] - count_a[has]] - starts[has]
-        values.append(profile.z(shifted[on_hump]))
-        first.append(first_a)
-        count.append(count_a)
-    return _evaluate_flat_road(
-        vehicle, _axle_road(values, first, count), n_exit, dt_s, keep_histories
-    )
-
-
-def _trace_positions(traces, length_m, dt_s, motion="hermite"):
-    """The front axle's positions [m] along each trace's path (``motion``, :data:`MOTIONS`)
-    every ``dt_s`` [s] from its entry time (x = 0) to the first sample time at or after its
-    exit time (x = ``length_m`` [m]), all traces in one array. Returns (positions, starts,
-    row_lengths, n_exit): trace i's ``row_lengths[i] = n_exit[i] + 1`` positions begin at
-    ``starts[i]``."""
+    length_m = profile.length_m + offsets_m.max()
     samples, offsets, kept, kinematics = _prepare_traces(traces, length_m, motion)
     duration_s = kinematics.exit_time_s - kinematics.entry_time_s
     if np.sum(duration_s) / dt_s > _MAX_SAMPLES:
@@ -869,21 +842,81 @@ def _trace_positions(traces, length_m, dt_s, motion="hermite"):
             f"{_MAX_SAMPLES:.0e} samples of {dt_s:g} s"
         )
     n_exit = np.ceil(duration_s / dt_s).astype(np.int64)
-    row_lengths = n_exit + 1
-    starts = np.cumsum(row_lengths) - row_lengths
-    positions = np.empty(int(row_lengths.sum()))
-    _path_kernel(
+    # Each axle's positions on the hump, then the profile once over all of them.
+    shape = (len(offsets_m), len(kept))
+    start, first, count = (np.empty(shape, dtype=np.int64) for _ in range(3))
+    on_hump_m = np.empty(len(offsets_m) * int(n_exit.sum() + len(kept)))
+    used = _path_on_hump(
         samples,
         offsets,
         kept,
         kinematics.entry_time_s,
         float(dt_s),
-        starts,
-        row_lengths,
-        positions,
+        n_exit + 1,
         _motion_code(motion),
+        offsets_m,
+        profile.length_m,
+        on_hump_m,
+        start,
+        first,
+        count,
     )
-    return positions, starts, row_lengths, n_exit
+    road = AxleRoad(profile.z(on_hump_m[:used]), start, first, count)
+    return _evaluate_flat_road(vehicle, road, n_exit, dt_s, keep_histories)
+
+
+@numba.njit(cache=True)
+def _path_on_hump(
+    samples,
+    offsets,
+    kept,
+    entry_time,
+    dt,
+    row_lengths,
+    motion,
+    axle_offsets,
+    length_m,
+    on_hump_m,
+    start,
+    first,
+    count,
+):
+    """Where each axle is on the hump along the path of each prepared trace
+    (:func:`_prepare_traces`, ``motion`` an index of :data:`MOTIONS`).
+
+    Trace i's front axle is at the path's position at ``entry_time[i] + dt k`` [s],
+    k < ``row_lengths[i]`` (clipped at 0: the first sample may land a hair before the edge);
+    axle a ``axle_offsets[a]`` [m] behind it. The path is non-decreasing, so each axle is on
+    the hump (0 <= x <= ``length_m`` [m] past the leading edge) for one run of samples: its
+    first sample k into ``first[a, i]``, their number into ``count[a, i]`` (0, 0 if none) and
+    their positions past the leading edge [m] into ``on_hump_m`` from ``start[a, i]``, trace
+    by trace. Returns the number of positions written."""
+    longest = 0
+    for i in range(offsets.shape[0]):
+        longest = max(longest, row_lengths[i])
+    front = np.empty(longest)
+    n = 0
+    for i in range(offsets.shape[0]):
+        begin, stop = offsets[i], offsets[i] + kept[i]
+        t, x, v = samples[0, begin:stop], samples[1, begin:stop], samples[2, begin:stop]
+        rows = row_lengths[i]
+        for k in range(rows):
+            front[k] = max(_path(t, x, v, entry_time[i] + dt * k, motion), 0.0)
+        for a in range(axle_offsets.shape[0]):
+            offset = axle_offsets[a]
+            k = 0
+            while k < rows and not (front[k] - offset >= 0.0):
+                k += 1
+            start[a, i] = n
+            first[a, i] = k
+            while k < rows and front[k] - offset <= length_m:
+                on_hump_m[n] = front[k] - offset
+                n += 1
+                k += 1
+            count[a, i] = n - start[a, i]
+            if count[a, i] == 0:
+                first[a, i] = 0
+    return n
 
 
 @dataclass(frozen=True)
@@ -915,7 +948,7 @@ _CROSSING_GRID = 64  # intervals of a trace step searched for a crossing: see _c
 
 # The path's helpers (_interval, _stop_time, _path, _path_speed, _hermite, _speed_at,
 # _crossing_time) are inlined into the kernels (numba's inline="always": the same operations,
-# the same floats): as calls they took 9/10 of _path_kernel's time (one call per 2 ms sample)
+# the same floats): as calls they took 9/10 of _path_on_hump's time (one call per 2 ms sample)
 # and of _trace_kernel's.
 
 
@@ -1007,19 +1040,6 @@ def _trace_kernel(t, x, v, offsets, counts, length_m, samples, kept, kinematics,
                 if 0.0 < xk[j] < length_m:
                     lowest = min(lowest, vk[j])
         kinematics[2, i] = lowest
-
-
-@numba.njit(cache=True)
-def _path_kernel(samples, offsets, kept, entry_time, dt, starts, row_lengths, positions, motion):
-    """Positions [m] of the path (``motion``, an index of :data:`MOTIONS`) of each prepared
-    trace (:func:`_prepare_traces`) at ``entry_time[i] + dt k`` [s], k < ``row_lengths[i]``,
-    into ``positions`` from ``starts[i]``; clipped at 0 (the grid's first sample may land a
-    hair before the edge)."""
-    for i in range(offsets.shape[0]):
-        start, stop = offsets[i], offsets[i] + kept[i]
-        t, x, v = samples[0, start:stop], samples[1, start:stop], samples[2, start:stop]
-        for k in range(row_lengths[i]):
-            positions[starts[i] + k] = max(_path(t, x, v, entry_time[i] + dt * k, motion), 0.0)
 
 
 @numba.njit(cache=True, inline="always")

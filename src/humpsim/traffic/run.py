@@ -597,7 +597,9 @@ def evaluate_crossings(
             *(f"exceeds_{t.name}" for t in scenario.thresholds),
         ]
         return pd.DataFrame(columns=columns)
-    tables = []
+    # Each metric's column over all traces, filled batch by batch (empty, NaN or NA, in the
+    # rows of classes without that output).
+    metrics: dict[str, np.ndarray] = {}
     groups = frame.groupby(["design", "ride_class"], sort=True).indices
     for (_design, ride_class), index in groups.items():
         profile = by_id[frame.hump_id.iloc[index[0]]].profile
@@ -605,17 +607,23 @@ def evaluate_crossings(
         for batch in trace_batches(index, traces, TRACE_BATCH_S):
             # CrossingTrace has SpeedTrace's fields: time_s, position_m, speed_ms.
             result = ride.speed_traces(profile, vehicle, [traces[i] for i in batch], motion=motion)
-            tables.append(pd.DataFrame(result.metrics, index=batch))
-    metrics = pd.concat(tables).sort_index()
-    outputs = sorted(set(metrics.columns) - set(rated))
-    for name in outputs:
+            for name, values in result.metrics.items():
+                if name not in metrics:
+                    metrics[name] = np.full(len(traces), np.nan)
+                metrics[name][batch] = values
+    outputs = sorted(set(metrics) - set(rated))
+    columns = {}
+    for name in rated + outputs:
+        values = metrics[name]
         if name.endswith("_wheel_lift_off"):
-            metrics[name] = metrics[name].astype("boolean")  # empty for other classes
+            missing = np.isnan(values)
+            values = pd.arrays.BooleanArray(np.where(missing, 0.0, values) != 0, missing)
+        columns[name] = values
     frame = frame.merge(speeds, on=["vehicle_id", "hump_id"])
     # Time gap to the vehicle ahead at the same hump: spot-speed surveys keep free-flowing
     # vehicles (headway of 4-5 s or more) apart from those held up by a leader.
     frame["headway_s"] = frame.sort_values("entry_time_s").groupby("hump_id").entry_time_s.diff()
-    frame = pd.concat([frame, metrics[rated + outputs].reset_index(drop=True)], axis=1)
+    frame = pd.concat([frame, pd.DataFrame(columns)], axis=1)
     for threshold in scenario.thresholds:
         frame[f"exceeds_{threshold.name}"] = exceedances(frame, threshold)
     # In the order of arrival at each hump: the same rows in the same order whatever order the
