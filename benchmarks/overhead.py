@@ -32,9 +32,9 @@ humpsim (libsumo)
     controller set-up, the step loop with the controller, close) plus ``evaluate_crossings``
     of its traces. The baseline run, the set-up shared with it (reading network and
     humps, writing the demand) and the process start-up (imports, loading the ride solver's
-    compiled code: :func:`_load_compiled_code`) are excluded. The controller's own CPU time
-    (``SimulationRecord.controller_cpu_s``, its step timed by run_simulation) is reported beside
-    it.
+    compiled code: :func:`humpsim.ride.load_compiled_code`) are excluded. The controller's own
+    CPU time (``SimulationRecord.controller_cpu_s``, its step timed by run_simulation) is
+    reported beside it.
 humpsim (traci)
     The same with ``use_traci=True``, corridor only, with ``--traci``.
 humpsim run, whole
@@ -59,7 +59,7 @@ vehicles slowed by humps stay longer in the network, which costs SUMO time by it
 Every humpsim run is a fresh worker process (this script with ``--worker``), as one
 ``humpsim run`` is: libsumo allows one simulation per process, and the ride solver's caches
 start cold as in a real run. Workers import everything and load the compiled code first
-(:func:`_load_compiled_code`) and time only the run itself.
+(:func:`humpsim.ride.load_compiled_code`) and time only the run itself.
 Variants are interleaved (each repeat runs every variant once, the order rotating between
 repeats); the tables show the fastest of the repeats (other load only ever slows a run), and
 each repeat's own ratio (sorted) beside them.
@@ -92,6 +92,7 @@ import sumo  # noqa: F401  sets SUMO_HOME before sumolib/libsumo are imported
 import sumolib
 
 from humpsim.profiles import make_profile
+from humpsim.ride import load_compiled_code
 from humpsim.traffic import humps as hump_files
 from humpsim.traffic import network_outputs
 from humpsim.traffic import scenario as scenario_files
@@ -369,7 +370,7 @@ def run_worker(args):
     from humpsim.traffic.run import evaluate_crossings
     from humpsim.traffic.simulate import run_simulation
 
-    _load_compiled_code()
+    load_compiled_code()
     setup_start = time.perf_counter()
     scenario = scenario_files.load_scenario(args.scenario_file)
     net = hump_files.load_net(scenario.net)
@@ -437,21 +438,6 @@ def run_worker(args):
     if timers is not None:
         result["breakdown"] = {name: {"s": t[0], "calls": t[1]} for name, t in timers.items()}
     print("RESULT " + json.dumps(result))
-
-
-def _load_compiled_code():
-    """Load the ride solver's compiled code, as the imports are loaded before timing: numba's
-    start-up in a process (about 0.25 s) is a run's start-up, counted in the whole-run figure.
-    Done on a vehicle, hump and trace the timed run does not use, so that its own caches
-    (each model's discretisation, each design's comfort envelope) still start cold."""
-    from humpsim import ride
-    from humpsim.vehicles import get_vehicle
-
-    vehicle = get_vehicle("motorcycle", model="quarter-car")
-    profile = make_profile("circular", 0.05, 2.0)
-    ride.constant_speed(profile, vehicle, [5.0])
-    trace = ride.SpeedTrace([0.0, 1.0, 2.0], [-4.0, 1.0, 6.0], [5.0, 5.0, 5.0])
-    ride.speed_traces(profile, vehicle, [trace], motion="euler")
 
 
 def _cpu_s():

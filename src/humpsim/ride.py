@@ -56,8 +56,8 @@ from numpy.typing import ArrayLike
 
 from . import comfort
 from .comfort import STANDARD_GRAVITY_MS2
-from .profiles import Profile
-from .vehicles import VehicleModel
+from .profiles import Profile, make_profile
+from .vehicles import VehicleModel, get_vehicle
 from .vehicles.linear import LinearVehicle
 
 DEFAULT_DT_S = 0.002
@@ -1145,6 +1145,19 @@ def _speed_at(x, v, target_m):
         return v[k]
     fraction = min(max((target_m - x[k - 1]) / span, 0.0), 1.0)
     return v[k - 1] + fraction * (v[k] - v[k - 1])
+
+
+def load_compiled_code() -> None:
+    """Load every compiled function of the solver (from numba's cache, compiling it the first
+    time): about 0.2 s of numba's own start-up in each process, paid here, e.g. once by a
+    process that forks runs. Done on a quarter car and hump no run uses: the caches of the
+    models and designs a run does use still start cold."""
+    vehicle = get_vehicle("motorcycle", model="quarter-car")
+    profile = make_profile("circular", 0.05, 2.0)
+    constant_speed(profile, vehicle, [5.0])
+    trace = SpeedTrace(np.array([0.0, 1.0, 2.0]), np.array([-4.0, 1.0, 6.0]), np.full(3, 5.0))
+    speed_traces(profile, vehicle, [trace], motion="euler")
+    trace_kinematics([trace], profile.length_m, motion="euler")
 
 
 def rigid_peaks(profile: Profile, speed_ms: ArrayLike) -> tuple[np.ndarray, np.ndarray]:

@@ -1,11 +1,15 @@
 """Batch studies: a base scenario times designs, placements, demand, mixes, driver variants and
 seeds, expanded into runs and executed on local cores or a Dask cluster.
 
-Every run executes in a fresh Python process (``python -m humpsim.study.study RUN_DIR``):
-libsumo allows one simulation per process, and a crashed SUMO then takes down only its own
-run. Each run lives in ``runs/<key>/``, the key a hash of its resolved configuration, so a
-rerun of the study skips runs already complete (``result/run.json`` exists; results are moved
-into place only when complete) and an interrupted study loses at most the runs in flight
+Every run executes in a process of its own: libsumo allows one simulation per process, and a
+crashed SUMO then takes down only its own run. On Linux each executing thread (a local pool's,
+a Dask worker's) keeps one warm process (``python -m humpsim.study.study --serve``) with
+humpsim, libsumo and the ride solver's compiled code loaded, which forks a process per run
+(:class:`_WarmProcess`): a run then pays for none of that start-up (about 0.6 CPU-s). Elsewhere
+each run is a fresh ``python -m humpsim.study.study RUN_DIR``. Each run lives in
+``runs/<key>/``, the key a hash of its resolved configuration, so a rerun of the study skips
+runs already complete (``result/run.json`` exists; results are moved into place only when
+complete) and an interrupted study loses at most the runs in flight
 (recorded ``interrupted``, rerun on resume). A failing run leaves ``error.json`` and the others
 go on. One study process at a time works in a study directory (:func:`run_study` holds a lock
 on it), and a run's process ends when the study process that started it dies.
@@ -20,19 +24,23 @@ The study file format is documented in docs/study-format.md.
 
 from __future__ import annotations
 
+import contextlib
 import copy
 import ctypes
 import errno
 import fcntl
 import hashlib
+import importlib
 import itertools
 import json
 import os
 import signal
 import subprocess
 import sys
+import tempfile
 import threading
 import time
+import traceback
 from collections.abc import Sequence
 from concurrent.futures import ThreadPoolExecutor, as_completed
 from dataclasses import asdict, dataclass
@@ -516,47 +524,34 @@ def run_status(run_dir: Path) -> str:
     return "interrupted" if (run_dir / "interrupted.json").is_file() else "pending"
 
 
-_running = set()
+_running: set[int] = set()
 _running_lock = threading.Lock()
-"""The run processes this study process has in flight (local pool), to stop on interrupt."""
+"""The pids of the run processes this study process has in flight, to stop on interrupt."""
 
 
 def execute_run(spec: dict, runs_dir: str) -> dict:
-    """Run one study run in a fresh Python process; returns its status and error, if any.
-    The same function runs on the local pool's threads and on Dask workers."""
+    """Run one study run in a process of its own (forked from this thread's warm process where
+    there is fork, else a fresh one); returns its status and error, if any. The same function
+    runs on the local pool's threads and on Dask workers."""
     run_dir = Path(runs_dir) / spec["key"]
     started = time.monotonic()
-    # The run's process ends with this one (see _end_with_parent): Linux signals it when the
-    # thread that started it ends, and the pool's threads live as long as the pool.
-    process = subprocess.Popen(
-        [sys.executable, "-m", "humpsim.study.study", str(run_dir)],
-        stdout=subprocess.DEVNULL,
-        stderr=subprocess.PIPE,
-        text=True,
-        env=os.environ | {PARENT_PID_VARIABLE: str(os.getpid())},
-    )
-    with _running_lock:
-        _running.add(process)
-    try:
-        _, stderr = process.communicate()
-    finally:
-        with _running_lock:
-            _running.discard(process)
+    if hasattr(os, "fork"):
+        returncode, stderr = _WarmProcess.of_this_thread().run(run_dir)
+    else:
+        returncode, stderr = _fresh_process(run_dir)
     status = run_status(run_dir)
     error = None
-    stopped = process.returncode in (EXIT_INTERRUPTED, -signal.SIGINT, -signal.SIGTERM)
+    stopped = returncode in (EXIT_INTERRUPTED, -signal.SIGINT, -signal.SIGTERM)
     if status == "done":
         pass
     elif stopped and status != "failed":
         status = "interrupted"
-        _write_json(run_dir / "interrupted.json", {"returncode": process.returncode})
+        _write_json(run_dir / "interrupted.json", {"returncode": returncode})
     elif status == "failed":
         error = run_error(run_dir)
     else:  # the process died without a word: a crash (e.g. SUMO segfault) or a kill
         lines = stderr.strip().splitlines()
-        error = f"process ended with code {process.returncode}" + (
-            f": {lines[-1]}" if lines else ""
-        )
+        error = f"process ended with code {returncode}" + (f": {lines[-1]}" if lines else "")
         _write_json(run_dir / "error.json", {"error": error})
         status = "failed"
     return {
@@ -567,11 +562,151 @@ def execute_run(spec: dict, runs_dir: str) -> dict:
     }
 
 
+def _fresh_process(run_dir):
+    """Run ``run_dir`` in a fresh Python process: (its return code, its stderr)."""
+    # The run's process ends with this one (see _end_with_parent): Linux signals it when the
+    # thread that started it ends, and the pool's threads live as long as the pool.
+    process = subprocess.Popen(
+        [sys.executable, "-m", "humpsim.study.study", str(run_dir)],
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.PIPE,
+        text=True,
+        env=os.environ | {PARENT_PID_VARIABLE: str(os.getpid())},
+    )
+    with _running_lock:
+        _running.add(process.pid)
+    try:
+        _, stderr = process.communicate()
+    finally:
+        with _running_lock:
+            _running.discard(process.pid)
+    return process.returncode, stderr
+
+
+class _WarmProcess:
+    """A process of this thread with humpsim loaded (:func:`serve`) that forks one process per
+    run: the run starts with the imports done and the compiled code loaded.
+
+    It ends with the thread that started it (as a run's process does, see
+    :func:`_end_with_parent`), and each run it forks ends with it; it also ends when its
+    requests' pipe closes (:func:`close_warm_processes`, or this process's exit)."""
+
+    _local = threading.local()
+    _all: list[_WarmProcess] = []
+
+    def __init__(self):
+        self.process = subprocess.Popen(
+            [sys.executable, "-m", "humpsim.study.study", "--serve"],
+            stdin=subprocess.PIPE,
+            stdout=subprocess.PIPE,
+            text=True,
+            env=os.environ | {PARENT_PID_VARIABLE: str(os.getpid())},
+        )
+
+    @classmethod
+    def of_this_thread(cls) -> _WarmProcess:
+        warm = getattr(cls._local, "warm", None)
+        if warm is None or warm.process.poll() is not None:
+            warm = cls._local.warm = cls()
+            with _running_lock:
+                cls._all.append(warm)
+        return warm
+
+    def run(self, run_dir):
+        """Run ``run_dir`` in a process forked for it: (its return code, its stderr); the code
+        is None if this warm process died meanwhile (it is replaced on the next run)."""
+        fd, stderr_path = tempfile.mkstemp(prefix="humpsim-run-", suffix=".stderr")
+        os.close(fd)
+        pid = None
+        try:
+            self.process.stdin.write(json.dumps([str(run_dir), stderr_path]) + "\n")
+            self.process.stdin.flush()
+            pid = int(self.process.stdout.readline())
+            with _running_lock:
+                _running.add(pid)
+            returncode = int(self.process.stdout.readline())
+        except (OSError, ValueError):  # it died: a pipe closed, or an empty line
+            self.process.kill()
+            self.process.wait()
+            returncode = None
+        finally:
+            if pid is not None:
+                with _running_lock:
+                    _running.discard(pid)
+            stderr = Path(stderr_path).read_text(errors="replace")
+            os.unlink(stderr_path)
+        return returncode, stderr
+
+    def close(self):
+        with contextlib.suppress(OSError):
+            self.process.stdin.close()
+        self.process.wait()
+
+
+def close_warm_processes():
+    """End this process's warm processes (their CPU time then counts as this process's
+    children's)."""
+    with _running_lock:
+        warm, _WarmProcess._all[:] = list(_WarmProcess._all), []
+    for process in warm:
+        process.close()
+
+
+def serve():
+    """The warm process (``python -m humpsim.study.study --serve``): load what a run needs,
+    then for each request on stdin (a JSON [run directory, stderr file]) fork a process that
+    runs it (:func:`run_one`, its stderr into that file), and answer its pid, then its exit
+    code, one line each."""
+    _end_with_parent(os.environ.get(PARENT_PID_VARIABLE))
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is for the runs: they stop
+    from ..ride import load_compiled_code
+    from ..traffic import run as _run  # noqa: F401  what a run imports, loaded once
+
+    importlib.import_module("libsumo")
+    load_compiled_code()
+    # Each run ends with this process (run_one's _end_with_parent).
+    os.environ[PARENT_PID_VARIABLE] = str(os.getpid())
+    answers = sys.stdout
+    for line in sys.stdin:
+        run_dir, stderr_path = json.loads(line)
+        pid = os.fork()
+        if pid == 0:
+            _forked_run(run_dir, stderr_path)
+        answers.write(f"{pid}\n")
+        answers.flush()
+        _, status = os.waitpid(pid, 0)
+        answers.write(f"{os.waitstatus_to_exitcode(status)}\n")
+        answers.flush()
+
+
+def _forked_run(run_dir, stderr_path):
+    """In the process forked for a run: run it, with stdout to /dev/null and stderr to
+    ``stderr_path``, and end (no interpreter teardown: the run has written its files)."""
+    code = 1
+    try:
+        signal.signal(signal.SIGINT, signal.default_int_handler)
+        devnull = os.open(os.devnull, os.O_RDWR)
+        os.dup2(devnull, 0)
+        os.dup2(devnull, 1)
+        os.dup2(os.open(stderr_path, os.O_WRONLY | os.O_TRUNC), 2)
+        sys.stdin = open(os.devnull)
+        sys.stdout = open(os.devnull, "w")
+        code = run_one(run_dir)
+    except BaseException:
+        with contextlib.suppress(BaseException):
+            traceback.print_exc()
+    finally:
+        with contextlib.suppress(BaseException):
+            sys.stderr.flush()
+        os._exit(code)
+
+
 def _interrupt_running():
     """Ctrl-C for the run processes in flight: each stops and is recorded interrupted."""
     with _running_lock:
-        for process in _running:
-            process.send_signal(signal.SIGINT)
+        for pid in _running:
+            with contextlib.suppress(ProcessLookupError):
+                os.kill(pid, signal.SIGINT)
 
 
 def _lock_study_dir(out_dir: Path):
@@ -865,6 +1000,7 @@ class _Executor:
     def close(self):
         if self.pool is not None:
             self.pool.shutdown()
+            close_warm_processes()
         if self.client is not None:
             self.client.close()
         if self.cluster is not None:
@@ -872,4 +1008,7 @@ class _Executor:
 
 
 if __name__ == "__main__":
-    sys.exit(run_one(sys.argv[1]))
+    if sys.argv[1] == "--serve":
+        serve()
+    else:
+        sys.exit(run_one(sys.argv[1]))
