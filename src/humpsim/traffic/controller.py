@@ -60,6 +60,7 @@ import heapq
 import math
 import zlib
 from collections import Counter
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import NamedTuple
 
@@ -111,7 +112,17 @@ def earliest_arrival_s(
     """The shortest time [s] in which a vehicle at ``speed_ms`` [m/s] can cover
     ``distance_m`` [m] (0 if not positive), accelerating at no more than ``accel_ms2``
     [m/s^2] up to no more than ``top_speed_ms`` [m/s], moving in SUMO's Euler steps of
-    ``step_s`` [s] (0: continuously).
+    ``step_s`` [s] (0: continuously): :func:`arrival_bound`'s."""
+    return arrival_bound(speed_ms, top_speed_ms, accel_ms2, step_s)(distance_m)
+
+
+def arrival_bound(
+    speed_ms: float, top_speed_ms: float, accel_ms2: float, step_s: float = 0.0
+) -> Callable[[float], float]:
+    """The shortest time [s] in which a vehicle at ``speed_ms`` [m/s] can cover a distance
+    [m] (0 if not positive), accelerating at no more than ``accel_ms2`` [m/s^2] up to no more
+    than ``top_speed_ms`` [m/s], moving in SUMO's Euler steps of ``step_s`` [s] (0:
+    continuously), as a function of the distance (a visit asks it for several).
 
     An Euler step moves at the step's new speed: after n steps at full acceleration the
     vehicle has covered v0 t + a t^2 / 2 + a t step / 2 (t = n step), the continuous motion
@@ -119,15 +130,20 @@ def earliest_arrival_s(
     bound holds at the steps' times (SUMO documentation, Simulation/Basic Definition,
     "Defining the Integration Method"); SUMO's ballistic update covers less.
     """
-    if distance_m <= 0:
-        return 0.0
     top = max(speed_ms, top_speed_ms)
     accelerating_s = (top - speed_ms) / accel_ms2
     start_ms = speed_ms + accel_ms2 * step_s / 2  # the Euler steps' lead, as a speed
     accelerating_m = (start_ms + accel_ms2 * accelerating_s / 2) * accelerating_s
-    if distance_m <= accelerating_m:
-        return (math.sqrt(start_ms**2 + 2 * accel_ms2 * distance_m) - start_ms) / accel_ms2
-    return accelerating_s + (distance_m - accelerating_m) / max(top, 1e-9)
+    start_squared, twice_accel, cruise_ms = start_ms**2, 2 * accel_ms2, max(top, 1e-9)
+
+    def time_s(distance_m: float) -> float:
+        if distance_m <= 0:
+            return 0.0
+        if distance_m <= accelerating_m:
+            return (math.sqrt(start_squared + twice_accel * distance_m) - start_ms) / accel_ms2
+        return accelerating_s + (distance_m - accelerating_m) / cruise_ms
+
+    return time_s
 
 
 def earliest_braking_s(
@@ -669,13 +685,14 @@ class HumpController:
         def tighter(general_s, on_ramp_s):  # the later of two bounds, the ramp's while it lasts
             return max(general_s, on_ramp_s) if on_ramp_s <= ramp_left_s else general_s
 
-        def earliest(distance_m):  # the time [s] from now the vehicle can be there at the soonest
-            general = earliest_arrival_s(distance_m, speed, top, accel, step)
-            if ramp is None:
-                return general
-            return tighter(
-                general,
-                earliest_arrival_s(distance_m, ramp_speed, ramp.speed_ms, ramp.accel_ms2, step),
+        def on_ramp_too(general, on_ramp):  # a bound that is also the ramp's
+            return lambda distance_m: tighter(general(distance_m), on_ramp(distance_m))
+
+        # The time [s] from now the vehicle can be at a distance [m] ahead at the soonest.
+        earliest = arrival_bound(speed, top, accel, step)
+        if ramp is not None:
+            earliest = on_ramp_too(
+                earliest, arrival_bound(ramp_speed, ramp.speed_ms, ramp.accel_ms2, step)
             )
 
         def earliest_braking(distance_m, target_ms, decel_ms2):  # of earliest_braking_s

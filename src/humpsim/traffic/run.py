@@ -612,18 +612,20 @@ def evaluate_crossings(
                     metrics[name] = np.full(len(traces), np.nan)
                 metrics[name][batch] = values
     outputs = sorted(set(metrics) - set(rated))
-    columns = {}
+    metric_columns: dict[str, object] = {}
     for name in rated + outputs:
-        values = metrics[name]
+        column = metrics[name]
         if name.endswith("_wheel_lift_off"):
-            missing = np.isnan(values)
-            values = pd.arrays.BooleanArray(np.where(missing, 0.0, values) != 0, missing)
-        columns[name] = values
+            missing = np.isnan(column)
+            boolean = pd.arrays.BooleanArray(np.where(missing, 0.0, column) != 0, missing)
+            metric_columns[name] = boolean
+        else:
+            metric_columns[name] = column
     frame = frame.merge(speeds, on=["vehicle_id", "hump_id"])
     # Time gap to the vehicle ahead at the same hump: spot-speed surveys keep free-flowing
     # vehicles (headway of 4-5 s or more) apart from those held up by a leader.
     frame["headway_s"] = frame.sort_values("entry_time_s").groupby("hump_id").entry_time_s.diff()
-    frame = pd.concat([frame, pd.DataFrame(columns)], axis=1)
+    frame = pd.concat([frame, pd.DataFrame(metric_columns)], axis=1)
     for threshold in scenario.thresholds:
         frame[f"exceeds_{threshold.name}"] = exceedances(frame, threshold)
     # In the order of arrival at each hump: the same rows in the same order whatever order the
