@@ -70,6 +70,20 @@ class RunResult:
     metadata: dict
 
 
+@dataclass(frozen=True)
+class RunOptions:
+    """How a run is made, beyond its scenario: the keywords of :func:`run_scenario`, passed
+    down its stages as one object."""
+
+    progress: bool = True
+    use_traci: bool = False
+    overwrite: bool = False
+    plots: bool = True
+    vehicle_model: str | None = None
+    baseline_cache: Path | None = None
+    baseline_humps: list | None = None
+
+
 def run_scenario(
     scenario: str | Path | scenario_files.Scenario,
     out_dir: str | Path,
@@ -90,6 +104,15 @@ def run_scenario(
     (:mod:`.baseline`; default None: none kept). ``baseline_humps``: the humps whose
     locations the baseline records (default the run's own): a study gives every run of one
     traffic the union of their placements, so they share one baseline."""
+    options = RunOptions(
+        progress,
+        use_traci,
+        overwrite,
+        plots,
+        vehicle_model,
+        None if baseline_cache is None else Path(baseline_cache),
+        baseline_humps,
+    )
     if not isinstance(scenario, scenario_files.Scenario):
         scenario = scenario_files.load_scenario(scenario)
     out_dir = Path(out_dir)
@@ -97,7 +120,7 @@ def run_scenario(
     if out_dir.exists() and not out_dir.is_dir():
         raise ValueError(f"{out_dir}: exists and is not a directory (choose another --out)")
     if out_dir.exists() and any(out_dir.iterdir()):
-        if not overwrite:
+        if not options.overwrite:
             raise ValueError(
                 f"{out_dir}: exists and is not empty (choose another --out or pass --overwrite)"
             )
@@ -127,19 +150,10 @@ def run_scenario(
     try:
         _write_marker(work)
         # The bar is closed before any error is printed, so the message stands on its own line.
-        with _progress_bar(progress, total=2 * _span_s(scenario, last_departure)) as bar:
+        total = 2 * _span_s(scenario, last_departure)
+        with _progress_bar(options.progress, total=total) as bar:
             result = _simulate_and_evaluate(
-                scenario,
-                net,
-                humps,
-                work,
-                use_traci,
-                plots,
-                bar,
-                vehicle_model,
-                baseline_cache,
-                baseline_humps,
-                last_departure,
+                scenario, net, humps, work, bar, options, last_departure
             )
         _replace_dir(work, out_dir)
     except BaseException:
@@ -214,19 +228,9 @@ def _span_s(scenario, last_departure):
     return (scenario.end_s if last_departure is None else last_departure) - scenario.begin_s
 
 
-def _simulate_and_evaluate(
-    scenario,
-    net,
-    humps,
-    work,
-    use_traci,
-    plots,
-    bar,
-    vehicle_model,
-    baseline_cache,
-    baseline_humps,
-    last_departure,
-):
+def _simulate_and_evaluate(scenario, net, humps, work, bar, options, last_departure):
+    vehicle_model, baseline_cache = options.vehicle_model, options.baseline_cache
+    baseline_humps = options.baseline_humps
     sumo_dir = work / "sumo"
     sumo_dir.mkdir()
     routes = scenario_files.write_demand(scenario, sumo_dir / "demand.rou.xml")
@@ -257,7 +261,7 @@ def _simulate_and_evaluate(
             f"{label}.",
             control,
             progress=report,
-            use_traci=use_traci,
+            use_traci=options.use_traci,
             vehicle_model=vehicle_model,
             last_departure_s=last_departure,
             noise_edges=noise_edges,
@@ -318,7 +322,7 @@ def _simulate_and_evaluate(
     write_csv(corridor["profile"], work / "speed_along_corridor.csv")
     if corridor["hump_distances_m"]:  # a spot-speed survey midway between humps, per vehicle
         write_csv(corridor["spot_midway"], work / "spot_speeds_midway.csv")
-    if plots:
+    if options.plots:
         from .plots import write_run_plots
 
         write_run_plots(work, crossings, corridor, scenario)
