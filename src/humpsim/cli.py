@@ -27,6 +27,14 @@ if TYPE_CHECKING:  # the subcommands import what they need when they run
 
 EXIT_BAD_INPUT = 2
 
+DESCRIPTION = (
+    "Speed humps in SUMO traffic simulations: place humps on a network, run a scenario with "
+    "drivers who slow down for them, and rate every crossing's ride comfort (ISO 2631) for "
+    "cars, vans, buses and trucks; compare hump designs in batch studies. "
+    "`humpsim COMMAND --help` describes each command."
+)
+"""What ``humpsim --help`` opens with: what the tool does, for its users."""
+
 
 class _Parser(argparse.ArgumentParser):
     """argparse with one-line errors (usage is one ``--help`` away)."""
@@ -584,13 +592,18 @@ def cmd_run(args: argparse.Namespace) -> None:
             {
                 "out": str(result.out_dir),
                 "crossings": result.metadata["crossings"],
+                "humps": result.metadata["humps"],
+                "left_out": result.metadata["left_out"],
                 "excluded": result.metadata["excluded"],
                 "by_design": result.by_design.to_dict("records"),
                 "network": result.metadata["network"],
             }
         )
         return
+    from .traffic.run import describe_hump_counts
+
     print(f"{result.metadata['crossings']} crossings evaluated; results in {result.out_dir}")
+    print(describe_hump_counts(result.metadata["humps"]))
     excluded = result.metadata["excluded"]["humps"]
     print("left out (vehicle-hump pairs): " + ", ".join(f"{k} {v}" for k, v in excluded.items()))
     if result.metadata["routing"] is not None:
@@ -620,6 +633,8 @@ def cmd_run(args: argparse.Namespace) -> None:
     by_design.columns.name = None
     print(by_design.to_string(float_format="{:.4g}".format))
     _print_network(result.metadata["network"])
+    for note in result.metadata["left_out"]:
+        print(f"note: {note}")
 
 
 def _print_network(network: dict) -> None:
@@ -882,7 +897,10 @@ def cmd_optimise(args: argparse.Namespace) -> None:
 
 
 def build_parser() -> argparse.ArgumentParser:
-    parser = _Parser(prog="humpsim", description=__doc__.splitlines()[0])
+    from . import __version__
+
+    parser = _Parser(prog="humpsim", description=DESCRIPTION)
+    parser.add_argument("--version", action="version", version=f"humpsim {__version__}")
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
 
     p = sub.add_parser(
@@ -1220,6 +1238,13 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+_AFTER_INTERRUPT = {
+    "run": "nothing was written to --out (a result already there is kept as it was)",
+    "study": "finished runs are kept: the same command resumes the study",
+}
+"""What an interrupted command left, by command (the others: nothing to say)."""
+
+
 def main(argv: list[str] | None = None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
     args = build_parser().parse_args(_edge_ids_as_values(argv))
@@ -1235,10 +1260,9 @@ def main(argv: list[str] | None = None) -> int:
         print(f"humpsim {args.command}: error: {error}", file=sys.stderr)
         return EXIT_BAD_INPUT
     except KeyboardInterrupt:
+        left = _AFTER_INTERRUPT.get(args.command)
         print(
-            f"humpsim {args.command}: interrupted; finished results are kept "
-            "(rerun to resume a study)",
-            file=sys.stderr,
+            f"humpsim {args.command}: interrupted" + (f"; {left}" if left else ""), file=sys.stderr
         )
         return 130
 

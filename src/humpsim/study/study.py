@@ -574,30 +574,52 @@ def _interrupt_running():
             process.send_signal(signal.SIGINT)
 
 
+STUDY_LOCK = ".humpsim-study.lock"
+"""The file in a study directory a running study holds locked; removed when the study ends."""
+
+
 def _lock_study_dir(out_dir: Path):
-    """Hold an exclusive lock on ``out_dir`` (flock on its ``.humpsim-study.lock``) for as
-    long as the returned file stays open. A second study process on the same directory is
-    refused rather than made to wait: it would find every run it could start already taken
-    by the first, and a command that silently waits for another looks hung."""
-    path = out_dir / ".humpsim-study.lock"
-    handle = open(path, "a+")
-    try:
-        fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
-    except OSError as problem:
-        handle.seek(0)
-        holder = handle.read().strip()
+    """Hold an exclusive lock on ``out_dir`` (flock on its :data:`STUDY_LOCK`) for as long as
+    the returned file stays open; :func:`_unlock_study_dir` removes it. A second study process
+    on the same directory is refused rather than made to wait: it would find every run it
+    could start already taken by the first, and a command that silently waits for another
+    looks hung. A lock file removed by the study that held it while this one opened it is no
+    lock: opened again until the file locked is the one at the path."""
+    path = out_dir / STUDY_LOCK
+    while True:
+        handle = open(path, "a+")
+        try:
+            fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except OSError as problem:
+            handle.seek(0)
+            holder = handle.read().strip()
+            handle.close()
+            if problem.errno not in (errno.EAGAIN, errno.EACCES):
+                raise
+            raise StudyError(
+                f"{out_dir}: another humpsim study is running in this directory"
+                f"{f' (pid {holder})' if holder else ''}; wait for it to finish or "
+                "choose another --out"
+            ) from None
+        try:
+            same = os.stat(path).st_ino == os.fstat(handle.fileno()).st_ino
+        except FileNotFoundError:
+            same = False
+        if same:
+            break
         handle.close()
-        if problem.errno not in (errno.EAGAIN, errno.EACCES):
-            raise
-        raise StudyError(
-            f"{out_dir}: another humpsim study is running in this directory"
-            f"{f' (pid {holder})' if holder else ''}; wait for it to finish or "
-            "choose another --out"
-        ) from None
     handle.truncate(0)
     handle.write(f"{os.getpid()}\n")
     handle.flush()
     return handle
+
+
+def _unlock_study_dir(out_dir: Path, handle) -> None:
+    """Remove the lock file of :func:`_lock_study_dir` while still holding it, then let go."""
+    try:
+        (out_dir / STUDY_LOCK).unlink(missing_ok=True)
+    finally:
+        handle.close()
 
 
 # --- the study ----------------------------------------------------------------------------
@@ -644,7 +666,7 @@ def run_study(
     try:
         return _run_study(study, out_dir, runs_dir, workers, dask_address, progress, retry_failed)
     finally:
-        lock.close()
+        _unlock_study_dir(out_dir, lock)
 
 
 FIXED_SEEDS = "fixed seeds"

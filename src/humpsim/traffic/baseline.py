@@ -26,13 +26,13 @@ import hashlib
 import importlib.metadata
 import json
 import shutil
-import tempfile
 from collections.abc import Iterable
 from pathlib import Path
 from typing import TYPE_CHECKING
 
 import numpy as np
 
+from ..filemodes import usual_mkdtemp
 from ..provenance import code_sha256
 from .controller import CaptureCounts, CrossingTrace
 from .network_outputs import meandata_paths
@@ -167,7 +167,7 @@ def store(cache_dir: str | Path, key: str, record: SimulationRecord) -> None:
     """Put ``record`` into the cache as entry ``key``, whole or not at all."""
     cache_dir = Path(cache_dir)
     cache_dir.mkdir(parents=True, exist_ok=True)
-    work = Path(tempfile.mkdtemp(prefix=f".{key}.partial-", dir=cache_dir))
+    work = usual_mkdtemp(f".{key}.partial-", cache_dir)
     try:
         names = [_unprefixed(p, record.tripinfo) for p in record.outputs]
         meta = {

@@ -73,6 +73,7 @@ from xml.sax import SAXException
 import sumo  # noqa: F401  before sumolib, so SUMO_HOME is the wheel's full tree
 import sumolib
 
+from humpsim.filemodes import current_umask
 from humpsim.profiles import PROFILES, Measured, Profile, make_profile, profile_options
 
 HUMP_POI_TYPE = "speed_hump"
@@ -908,8 +909,8 @@ def _write_atomically(path, text):
     try:
         with os.fdopen(handle, "w", encoding="utf-8") as out:
             out.write(text)
-        # mkstemp creates the file private (0600); give it the usual mode of a user's file
-        os.chmod(temp, path.stat().st_mode & 0o777 if path.exists() else 0o644)
+        # mkstemp creates the file private (0600); give it the mode the user's umask allows
+        os.chmod(temp, path.stat().st_mode & 0o777 if path.exists() else 0o666 & ~current_umask())
         os.replace(temp, path)
     except BaseException:
         if os.path.exists(temp):

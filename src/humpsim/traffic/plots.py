@@ -20,13 +20,18 @@ if TYPE_CHECKING:  # annotations only
 
 
 def write_run_plots(
-    out_dir: str | Path, crossings: pd.DataFrame, corridor: dict, scenario: Scenario
+    out_dir: str | Path, crossings: pd.DataFrame, corridor: dict | None, scenario: Scenario
 ) -> list[Path]:
-    """Write speed_along_corridor.png, crossing_speeds_by_class.png and
-    exceedance_by_hump.png into ``out_dir``; returns the paths written."""
+    """Write speed_along_corridor.png (given the ``corridor`` tables; None: a scenario
+    without one), crossing_speeds_by_class.png and exceedance_by_hump.png into ``out_dir``;
+    returns the paths written."""
     out_dir = Path(out_dir)
-    return [
-        _speed_along_corridor(out_dir / "speed_along_corridor.png", corridor, scenario),
+    along = (
+        []
+        if corridor is None
+        else [_speed_along_corridor(out_dir / "speed_along_corridor.png", corridor, scenario)]
+    )
+    return along + [
         _crossing_speeds(out_dir / "crossing_speeds_by_class.png", crossings, scenario),
         _exceedance(out_dir / "exceedance_by_hump.png", crossings, scenario),
     ]

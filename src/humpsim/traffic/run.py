@@ -16,7 +16,6 @@ import os
 import shutil
 import socket
 import sys
-import tempfile
 import time
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
@@ -27,6 +26,7 @@ import numpy as np
 import pandas as pd
 
 from .. import __version__, comfort, ride
+from ..filemodes import usual_mkdtemp
 from ..provenance import provenance
 from ..tables import write_csv
 from ..vehicles import flat_parameters
@@ -39,9 +39,9 @@ from .controller import CrossingTrace
 from .simulate import (
     SimulationRecord,
     own_option_names,
+    pasteable_command,
     process_cpu_s,
     run_simulation,
-    sumo_command,
 )
 
 PERCENTILE_85 = 85.0
@@ -123,7 +123,7 @@ def run_scenario(
     last_departure = (
         None if scenario.end_s is not None else scenario_files.last_departure_s(scenario)
     )
-    work = Path(tempfile.mkdtemp(prefix=f".{out_dir.name}.partial-", dir=out_dir.parent))
+    work = usual_mkdtemp(f".{out_dir.name}.partial-", out_dir.parent)
     try:
         _write_marker(work)
         # The bar is closed before any error is printed, so the message stands on its own line.
@@ -133,6 +133,7 @@ def run_scenario(
                 net,
                 humps,
                 work,
+                out_dir,
                 use_traci,
                 plots,
                 bar,
@@ -219,6 +220,7 @@ def _simulate_and_evaluate(
     net,
     humps,
     work,
+    final_dir,
     use_traci,
     plots,
     bar,
@@ -301,9 +303,11 @@ def _simulate_and_evaluate(
         "baseline_speed_kmh",
         crossings.pop("baseline_speed_kmh"),
     )
-    corridor = corridor_tables(scenario, net, humps, records)
+    # Without a corridor there is no travel time, midway speed or speed profile to give:
+    # those columns and files are left out (NO_CORRIDOR says so), not written empty.
+    corridor = corridor_tables(scenario, net, humps, records) if scenario.corridor_edges else None
     names = [t.name for t in scenario.thresholds]
-    by_hump = summarise(crossings, "hump_id", names)
+    by_hump = summarise_humps(crossings, humps, names)
     by_class = summarise(crossings, "ride_class", names)
     by_design = summarise(crossings, "design", names, corridor)
     network = network_outputs.network_tables(
@@ -315,9 +319,10 @@ def _simulate_and_evaluate(
     write_csv(crossings, work / "crossings.csv")
     for name, table in (("by_hump", by_hump), ("by_class", by_class), ("by_design", by_design)):
         write_csv(table, work / f"summary_{name}.csv")
-    write_csv(corridor["profile"], work / "speed_along_corridor.csv")
-    if corridor["hump_distances_m"]:  # a spot-speed survey midway between humps, per vehicle
-        write_csv(corridor["spot_midway"], work / "spot_speeds_midway.csv")
+    if corridor is not None:
+        write_csv(corridor["profile"], work / "speed_along_corridor.csv")
+        if corridor["hump_distances_m"]:  # a spot-speed survey midway between humps, per vehicle
+            write_csv(corridor["spot_midway"], work / "spot_speeds_midway.csv")
     if plots:
         from .plots import write_run_plots
 
@@ -325,7 +330,9 @@ def _simulate_and_evaluate(
         from .maps import write_network_maps
 
         write_network_maps(work, net, humps, network["edges"], scenario.name)
-    metadata = _metadata(scenario, records, crossings, vehicle_model) | {
+    metadata = _metadata(
+        scenario, records, crossings, vehicle_model, final_dir.absolute() / "sumo", routes
+    ) | {
         "window": _window(scenario, last_departure, records),
         "sumo_outputs": {
             label: [p.name for p in record.outputs] for label, record in records.items()
@@ -340,6 +347,8 @@ def _simulate_and_evaluate(
             work, sumo_dir, scenario, net, humps, network["edges"], logit
         ),
         "network": network_outputs.summary(network),
+        "humps": hump_counts(humps, by_hump),
+        "left_out": [] if corridor is not None else [NO_CORRIDOR],
     }
     metadata["cpu_s"] = _cpu_breakdown(records, cached, evaluation_s, evaluation_start_s)
     (work / "run.json").write_text(json.dumps(metadata, indent=2, default=str) + "\n")
@@ -430,7 +439,9 @@ def _cpu_breakdown(records, cached, evaluation_s, evaluation_start_s):
     }
 
 
-def _metadata(scenario, records, crossings, vehicle_model):
+def _metadata(scenario, records, crossings, vehicle_model, sumo_dir, routes):
+    """``run.json`` but for the parts of the run's end; ``sumo_dir``: where the result's
+    SUMO outputs end up (absolute), ``routes``: the demand file written, if any."""
     hump_record = records["humps"]
     return {
         **provenance(),
@@ -466,8 +477,9 @@ def _metadata(scenario, records, crossings, vehicle_model):
                 for v in [scenario.vehicle(rc, vehicle_model)]
             },
         },
-        "sumo_command": "sumo "
-        + " ".join(sumo_command(scenario, None, Path("sumo"), "humps.", write=False)[1:]),
+        "sumo_command": pasteable_command(
+            scenario, None if routes is None else sumo_dir / routes.name, sumo_dir
+        ),
         "crossings": int(len(crossings)),
         "excluded": {
             label: vars(record.counts) | {"no_ride_model": sum(record.no_ride_model.values())}
@@ -872,6 +884,64 @@ def _corridor_times(tracks, corridor_length_m, margin_m=30.0):
 
 
 # --- summaries ----------------------------------------------------------------------------
+
+NO_CORRIDOR = (
+    "no [corridor] edges in the scenario: corridor travel time and delay, speeds midway "
+    "between humps, emergency delay per hump, speed_along_corridor.png/.csv and "
+    "spot_speeds_midway.csv are left out (name a chain of edges in driving order in "
+    "[corridor] edges to get them)"
+)
+"""What a run without a corridor leaves out, and why (``run.json`` ``left_out``, printed)."""
+
+HUMP_COLUMNS = ["hump_id", "declared_as", "edge_id", "lane_id", "pos_m", "design"]
+"""Where each row of :func:`summarise_humps` is: the directional hump, the POI of the hump
+file it comes from (the same id, or the declared hump of a both-directions copy), its edge,
+lane, lane position of the leading edge [m] and design."""
+
+
+def summarise_humps(
+    crossings: pd.DataFrame, humps: Sequence[hump_files.Hump], thresholds: Sequence[str]
+) -> pd.DataFrame:
+    """:func:`summarise` per hump with a row for every directional hump of ``humps``, in
+    their order, where it is (:data:`HUMP_COLUMNS`) first: a hump no vehicle crossed has
+    0 crossings (and no speeds or rates), it is not left out."""
+    where = pd.DataFrame(
+        [(h.id, h.reverse_of or h.id, h.edge_id, h.lane_id, h.pos_m, h.design) for h in humps],
+        columns=HUMP_COLUMNS,
+    )
+    table = where.merge(summarise(crossings, "hump_id", thresholds), on="hump_id", how="left")
+    table["crossings"] = table.crossings.fillna(0).astype(int)
+    return table
+
+
+def hump_counts(humps: Sequence[hump_files.Hump], by_hump: pd.DataFrame) -> dict:
+    """What the humps of a run count: ``declared`` (the POIs of its hump files),
+    ``directional`` (one per direction served: a both-directions hump counts twice, as its
+    rows of ``summary_by_hump.csv`` do), of those ``crossed`` (at least one crossing
+    evaluated) and ``no_traffic`` (none: the ids)."""
+    idle = by_hump.hump_id[by_hump.crossings == 0].tolist()
+    return {
+        "declared": sum(h.reverse_of is None for h in humps),
+        "directional": len(humps),
+        "crossed": len(humps) - len(idle),
+        "no_traffic": idle,
+    }
+
+
+def describe_hump_counts(counts: dict) -> str:
+    """One line for people on :func:`hump_counts`."""
+    declared, directional = counts["declared"], counts["directional"]
+    idle = len(counts["no_traffic"])
+    return (
+        f"humps: {declared} in the hump file(s)"
+        + (
+            f", {directional} directional ({directional - declared} serve both directions)"
+            if directional != declared
+            else ""
+        )
+        + f"; {counts['crossed']} of the {directional} crossed by traffic"
+        + (f", {idle} carried none (0 crossings in summary_by_hump.csv)" if idle else "")
+    )
 
 
 def summarise(

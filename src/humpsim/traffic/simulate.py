@@ -126,7 +126,7 @@ OUTPUT_PREFIX_UP = 64
 any output's folder, and short next to the 4096 bytes of a Linux path."""
 
 
-def output_prefix(out_dir: Path, prefix: str) -> str:
+def output_prefix(out_dir: Path, prefix: str, up: int = OUTPUT_PREFIX_UP) -> str:
     """The value of SUMO's ``--output-prefix`` that puts every output file of a run into
     ``out_dir`` as ``<prefix><its file name>`` (replacing a sumocfg's own output-prefix).
 
@@ -140,7 +140,40 @@ def output_prefix(out_dir: Path, prefix: str) -> str:
     name in two folders would meet in one file)."""
     out_dir = Path(out_dir)
     below_root = out_dir.relative_to(out_dir.anchor) if out_dir.is_absolute() else out_dir
-    return "../" * OUTPUT_PREFIX_UP + below_root.as_posix() + "/" + prefix
+    return "../" * up + below_root.as_posix() + "/" + prefix
+
+
+PASTED_PREFIX = "pasted."
+"""The file name prefix of the outputs of a pasted :func:`pasteable_command`."""
+
+SUBFOLDER_MARGIN = 3
+"""Folders below its own file's folder an output may name (``file="det/e1.xml"``) and still
+land where :func:`pasteable_command` sends it: its ``..`` climb this many more."""
+
+
+def pasteable_command(scenario: Scenario, routes: Path | None, out_dir: Path) -> str:
+    """The hump run's sumo command as one shell line to paste in any directory: absolute
+    paths (SUMO's binary, the scenario's files, the demand file ``routes`` and the edge data
+    definitions in the result's ``out_dir`` (absolute), which a finished run holds), every
+    output into ``out_dir`` as ``pasted.<name>`` (:data:`PASTED_PREFIX`), the output prefix
+    climbing only as many folders as the deepest one an output is named from (SUMO resolves
+    each relative to its sumocfg or additional file) plus :data:`SUBFOLDER_MARGIN`. SUMO
+    alone: without humpsim's controller its drivers do not slow for the humps."""
+    import shlex
+
+    out_dir = Path(out_dir).absolute()
+    folders = [out_dir, *(Path(p).absolute().parent for p in scenario.additional_files)]
+    if scenario.sumocfg is not None:
+        folders.append(Path(scenario.sumocfg).absolute().parent)
+    up = max(len(folder.parts) - 1 for folder in folders) + SUBFOLDER_MARGIN
+    command = sumo_command(scenario, routes, out_dir, "humps.", write=False)
+    at = command.index("--output-prefix") + 1
+    command[at] = output_prefix(out_dir, PASTED_PREFIX, up)
+    absolute = {"-c", "-n", "-r", "-a"}
+    for i in range(1, len(command) - 1):
+        if command[i] in absolute:
+            command[i + 1] = ",".join(str(Path(p).absolute()) for p in command[i + 1].split(","))
+    return shlex.join(command)
 
 
 def own_option_names(scenario: Scenario) -> set[str]:
