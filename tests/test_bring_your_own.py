@@ -11,17 +11,20 @@ counts come from the files written here and the hump file, not from the code.
 
 import hashlib
 import json
+import os
 import shutil
 import stat
 import subprocess
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
+import pandas as pd
 import pytest
 import sumo  # noqa: F401  before sumolib, so SUMO_HOME is the wheel's
 import sumolib
 
 from cli_helpers import run
+from humpsim.traffic.simulate import SUBFOLDER_MARGIN
 
 ROOT = Path(__file__).resolve().parents[1]
 CORRIDOR = ROOT / "networks" / "corridor.net.xml"
@@ -242,3 +245,90 @@ def test_last_departure_of_every_kind_of_demand(tmp_path):
     # d: 200 + 60 x 12 = 920 s, later than c's 700 s, b's 300 s and a's 10 s
     assert scenario_files.last_departure_s(scenario) == 920
     assert run_window(scenario, 920) == (0.0, 920 + 86400.0, 920)
+
+
+def _declared_humps():
+    """(id, both_directions) of every POI of the corridor's hump file."""
+    return [
+        (p.get("id"), any(q.get("key") == "both_directions" for q in p.iter("param")))
+        for p in ET.parse(HUMPS).getroot().iter("poi")
+    ]
+
+
+def test_every_hump_is_accounted_for_and_no_corridor_is_left_out_not_empty(own_scenario, capfd):
+    """The scenario has no [corridor] and drives eastbound only: every directional hump of
+    the file has its row of summary_by_hump.csv (the westbound ones with 0 crossings), the
+    counts of run.json and the terminal agree with the rows, and what needs a corridor is
+    left out with one note saying why, not written empty or as NaN rows."""
+    code, out, err = run(["run", "own.toml", "--out", "res", "--quiet"], capfd)
+    assert code == 0, err
+    result = Path("res")
+    declared = _declared_humps()
+    assert len(declared) == 8 and all(both for _, both in declared)
+    expected = {h for h, _ in declared} | {f"{h}@reverse" for h, _ in declared}
+    by_hump = pd.read_csv(result / "summary_by_hump.csv")
+    assert len(by_hump) == 16 and set(by_hump.hump_id) == expected
+    crossings = pd.read_csv(result / "crossings.csv")
+    assert by_hump.crossings.sum() == len(crossings)
+    counted = crossings.hump_id.value_counts()
+    for row in by_hump.itertuples():
+        assert row.crossings == counted.get(row.hump_id, 0)
+        assert row.declared_as == row.hump_id.removesuffix("@reverse")
+    westbound = by_hump[by_hump.hump_id.str.endswith("@reverse")]
+    assert (westbound.crossings == 0).all() and westbound.mean_crossing_speed_kmh.isna().all()
+    meta = json.loads((result / "run.json").read_text())
+    assert meta["humps"] == {
+        "declared": 8,
+        "directional": 16,
+        "crossed": 8,
+        "no_traffic": westbound.hump_id.tolist(),
+    }
+    assert (
+        "humps: 8 in the hump file(s), 16 directional (8 serve both directions); 8 of the 16 "
+        "crossed by traffic, 8 carried none (0 crossings in summary_by_hump.csv)"
+    ) in out
+    # No corridor: no speed profile, no corridor columns, no NaN rows, one note.
+    assert not (result / "speed_along_corridor.csv").exists()
+    assert not (result / "speed_along_corridor.png").exists()
+    assert (result / "crossing_speeds_by_class.png").is_file()
+    by_design = pd.read_csv(result / "summary_by_design.csv")
+    assert not {"corridor_vehicles", "mean_delay_s", "v85_midway_speed_kmh"} & set(by_design)
+    assert "NaN" not in out
+    notes = [line for line in out.splitlines() if line.startswith("note: ")]
+    assert notes == [f"note: {meta['left_out'][0]}"]
+    assert "no [corridor] edges in the scenario" in notes[0]
+
+
+def test_sumo_command_pastes_from_anywhere_and_results_are_readable(own_scenario, tmp_path, capfd):
+    """run.json's sumo_command, pasted into a shell in another folder, runs SUMO on the
+    scenario and writes its outputs (the sumocfg's, the detector's, humpsim's) into the
+    result's sumo/ as pasted.<name>, none into the scenario's folder; its output prefix climbs
+    no more folders than it needs. Result directories and files get the umask's modes."""
+    previous = os.umask(0o022)
+    try:
+        code, _, err = run(["run", "own.toml", "--out", "res", "--quiet", "--no-plots"], capfd)
+    finally:
+        os.umask(previous)
+    assert code == 0, err
+    result = Path("res").absolute()
+    for path in [result, result / "sumo"]:
+        assert stat.S_IMODE(path.stat().st_mode) == 0o755, path
+    assert stat.S_IMODE((result / "run.json").stat().st_mode) == 0o644
+    before = _folder_state(own_scenario)
+    command = json.loads((result / "run.json").read_text())["sumo_command"]
+    prefix = command.split("--output-prefix ", 1)[1].split()[0]
+    deepest = max(len(own_scenario.parts), len((result / "sumo").parts)) - 1
+    assert prefix.count("../") == deepest + SUBFOLDER_MARGIN
+    elsewhere = tmp_path / "elsewhere"
+    elsewhere.mkdir()
+    pasted = subprocess.run(command, shell=True, cwd=elsewhere, capture_output=True, text=True)
+    assert pasted.returncode == 0, pasted.stderr
+    written = sorted(p.name for p in (result / "sumo").glob("pasted.*"))
+    assert written == [
+        "pasted.edgedata.xml",
+        "pasted.loop.xml",
+        "pasted.own_log.txt",
+        "pasted.tripinfo.xml",  # humpsim's tripinfo output replaces the sumocfg's
+    ]
+    assert list(elsewhere.iterdir()) == []
+    assert _folder_state(own_scenario) == before

@@ -108,8 +108,9 @@ class StreetRow:
 
     ``length_m`` is the chain length on the ground [m]; ``mean_spacing_m`` the mean distance
     [m] between consecutive humps along it (None with fewer than two); ``spacing_m`` the nominal
-    spacing used [m] and ``v85_between_kmh`` the predicted V85 midway between humps at that
-    spacing (None unless the spacing came from a V85 target).
+    spacing used [m] (None for a street left without humps: see the notes) and
+    ``v85_between_kmh`` the predicted V85 midway between humps at that spacing (None unless
+    the spacing came from a V85 target).
     """
 
     street: str
@@ -118,7 +119,7 @@ class StreetRow:
     length_m: float
     humps: int
     mean_spacing_m: float | None
-    spacing_m: float
+    spacing_m: float | None
     v85_between_kmh: float | None = None
 
     def record(self) -> dict:
@@ -131,7 +132,7 @@ class StreetRow:
             "mean_spacing_m": (
                 None if self.mean_spacing_m is None else round(self.mean_spacing_m, 1)
             ),
-            "spacing_m": round(self.spacing_m, 1),
+            "spacing_m": None if self.spacing_m is None else round(self.spacing_m, 1),
             "v85_between_kmh": (
                 None if self.v85_between_kmh is None else round(self.v85_between_kmh, 1)
             ),
@@ -558,6 +559,39 @@ def v85_between_humps_kmh(
     )
 
 
+class HumpsNotNeeded(ValueError):
+    """A V85 target drivers keep to on the street without humps (:func:`spacing_for_v85_m`)."""
+
+
+MIN_SPACING_M = 20.0
+"""Spacing [m] below which ``humpsim place`` places no humps: the lower end of UK guidance,
+"road humps should be spaced at between 20 metres and 150 metres apart" (Bath & North East
+Somerset Council, Traffic schemes: a general guide, "Spacing Between Humps"). Closer humps
+are crossed as one long, uneven hump, not a series drivers slow for one after another."""
+
+PRACTICAL_SPACING_M = 61.0
+"""Spacing [m] below which ``humpsim place`` warns: 200 ft, the shortest interval of US
+practice (City of Eugene, OR: speed humps "installed at intervals ranging from 200' to 500'
+apart"; Valencia County, NM, code section 70.02: "roughly 250 to 750 feet apart"). UK
+guidance goes down to :data:`MIN_SPACING_M`."""
+
+
+def spacing_problem(spacing_m: float) -> tuple[str, str] | None:
+    """``("refused" | "warning", text)`` for a hump spacing [m] below :data:`MIN_SPACING_M`
+    or :data:`PRACTICAL_SPACING_M`, else None."""
+    if spacing_m < MIN_SPACING_M:
+        return "refused", (
+            f"humps {spacing_m:.1f} m apart are closer than the {MIN_SPACING_M:g} m UK guidance "
+            f"allows (20-150 m); choose a harsher design or a higher V85 target"
+        )
+    if spacing_m < PRACTICAL_SPACING_M:
+        return "warning", (
+            f"humps {spacing_m:.1f} m apart: closer than the {PRACTICAL_SPACING_M:g} m "
+            f"(200 ft) US practice starts at (UK guidance allows 20-150 m)"
+        )
+    return None
+
+
 def spacing_for_v85_m(
     profile: Profile,
     target_v85_kmh: float,
@@ -568,8 +602,8 @@ def spacing_for_v85_m(
     """The spacing [m] whose :func:`v85_between_humps_kmh` is ``target_v85_kmh`` [km/h].
 
     Raises ValueError if the target is below the V85 with humps back to back (the hump design
-    is too gentle) or if no spacing up to ``max_spacing_m`` [m] lets drivers reach it (humps
-    are not needed: drivers stay below it anyway).
+    is too gentle), :class:`HumpsNotNeeded` if no spacing up to ``max_spacing_m`` [m] lets
+    drivers reach it (drivers stay below it anyway).
     """
     from scipy.optimize import brentq
 
@@ -584,7 +618,7 @@ def spacing_for_v85_m(
             f"km/h on a {speed_limit_kmh:.0f} km/h street; choose a harsher design"
         )
     if excess(max_spacing_m) < 0:
-        raise ValueError(
+        raise HumpsNotNeeded(
             f"--target-v85-kmh {target_v85_kmh:g}: drivers stay below it on a "
             f"{speed_limit_kmh:.0f} km/h street at any spacing up to "
             f"{max_spacing_m:g} m (V85 "
@@ -654,10 +688,34 @@ def place_streets(
             continue
         reverse = _opposite_chain(chain, by_edges)
         limit_kmh = max(e.getSpeed() for e in chain) * 3.6
+        street = street_label(chain)
         spacing, v85 = spacing_m, None
         if target_v85_kmh is not None:
-            spacing = spacing_for_v85_m(profile, target_v85_kmh, limit_kmh)
-            v85 = v85_between_humps_kmh(profile, spacing, limit_kmh)
+            try:
+                spacing = spacing_for_v85_m(profile, target_v85_kmh, limit_kmh)
+            except HumpsNotNeeded as reason:
+                skipped = str(reason).split(": ", 1)[1]
+                notes.append(f"{street}, {_direction(chain)}: not humped: {skipped}")
+                spacing = None
+            else:
+                v85 = v85_between_humps_kmh(profile, spacing, limit_kmh)
+                problem = spacing_problem(spacing)
+                if problem is not None:
+                    kind, text = problem
+                    notes.append(
+                        f"{street}, {_direction(chain)}: "
+                        + ("not humped: " if kind == "refused" else "")
+                        + f"{text} for V85 {target_v85_kmh:g} km/h"
+                    )
+                    if kind == "refused":
+                        spacing, v85 = None, None
+        if spacing is None:  # skipped: a row of 0 humps says so in the table
+            done.add(key)
+            rows.append(_row(net, street, chain, [], None, None))
+            if reverse is not None:
+                done.add(tuple(e.getID() for e in reverse))
+                rows.append(_row(net, street, reverse, [], None, None))
+            continue
         placed = place_humps(
             net,
             list(key),
@@ -671,7 +729,6 @@ def place_streets(
             plain_nodes=plain,
             keep_clear=keep_clear,
         )
-        street = street_label(chain)
         notes += [f"{street}, {_direction(chain)}: {note}" for note in placed.notes]
         humps += placed.humps
         forward = [h for h in placed.humps if h.reverse_of is None]
@@ -762,6 +819,12 @@ def place_command(
     if (edges is None) == (selection is None):
         raise ValueError("give either a chain of edges (--edges) or a selection of streets")
     check_id_prefix(id_prefix)
+    spacing_notes = []
+    if spacing_m is not None and (problem := spacing_problem(spacing_m)) is not None:
+        kind, text = problem
+        if kind == "refused":
+            raise ValueError(f"--spacing-m {spacing_m:g}: {text.split(' (', 1)[0]}")
+        spacing_notes.append(f"--spacing-m {spacing_m:g}: {text}")
     net = load_net(net_path)
     stops = [stop for path in bus_stop_files for stop in read_bus_stops(path, net)]
     keep_clear = keep_clear_of_stops(stops, clearance_m)
@@ -813,7 +876,14 @@ def place_command(
             keep_clear,
             id_prefix,
         )
+        if not report.humps and report.rows:
+            unplaced = [note for note in report.notes if ": not humped: " in note]
+            raise ValueError(
+                f"no street of the selection was humped ({len(unplaced)} street "
+                f"direction(s) not humped), e.g. {unplaced[0] if unplaced else report.notes}"
+            )
         report = AreaReport(report.humps, tuple(notes) + report.notes, report.rows)
+    report = AreaReport(report.humps, tuple(spacing_notes) + report.notes, report.rows)
     write_humps(report.humps, out_path)
     return report
 
@@ -833,10 +903,17 @@ def _place_chain(
     """One chain given by the user, as :func:`place_streets` reports a street."""
     chain = edge_chain(net, edge_ids, both_directions)
     v85 = None
+    notes = []
     if target_v85_kmh is not None:
         limit_kmh = max(e.getSpeed() for e in chain) * 3.6
         spacing_m = spacing_for_v85_m(profile, target_v85_kmh, limit_kmh)
         v85 = v85_between_humps_kmh(profile, spacing_m, limit_kmh)
+        problem = spacing_problem(spacing_m)
+        if problem is not None:
+            kind, text = problem
+            if kind == "refused":
+                raise ValueError(f"--target-v85-kmh {target_v85_kmh:g}: {text}")
+            notes.append(f"--target-v85-kmh {target_v85_kmh:g}: {text}")
     placed = place_humps(
         net,
         edge_ids,
@@ -865,4 +942,4 @@ def _place_chain(
                 v85,
             )
         )
-    return AreaReport(placed.humps, placed.notes, tuple(rows))
+    return AreaReport(placed.humps, tuple(notes) + tuple(placed.notes), tuple(rows))
