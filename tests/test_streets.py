@@ -30,6 +30,12 @@ from humpsim.traffic.humps import (
     read_humps,
     write_humps,
 )
+from humpsim.traffic.streets import (
+    MIN_SPACING_M,
+    PRACTICAL_SPACING_M,
+    spacing_for_v85_m,
+    v85_between_humps_kmh,
+)
 
 ROOT = Path(__file__).resolve().parents[1]
 CORRIDOR = ROOT / "networks" / "corridor.net.xml"
@@ -550,6 +556,85 @@ def test_spacing_from_a_v85_target(tmp_path, capsys):
         capsys,
     )
     assert code == 2 and "even humps back to back" in err and len(err.splitlines()) == 1
+
+
+def test_a_street_already_at_the_v85_target_is_skipped_and_the_others_placed(
+    named_net, tmp_path, capsys
+):
+    """--target-v85-kmh 40 on the residential streets: Via Nord (30 km/h) is below it without
+    humps and gets none, with a note and a row of 0 humps per direction; Via Sud (50 km/h)
+    gets its humps at the spacing for 40 km/h."""
+    payload, err, out = _place(
+        capsys,
+        tmp_path,
+        "--net",
+        str(named_net),
+        "--road-type",
+        "highway.residential",
+        "--target-v85-kmh",
+        "40",
+    )
+    rows = {(r["street"], r["direction"]): r for r in payload["streets"]}
+    nord = [r for (street, _), r in rows.items() if street == "Via Nord"]
+    sud = [r for (street, _), r in rows.items() if street == "Via Sud"]
+    assert len(nord) == 2 and len(sud) == 2
+    assert all(r["humps"] == 0 and r["spacing_m"] is None for r in nord)
+    assert all(r["humps"] >= 1 and r["v85_between_kmh"] == pytest.approx(40, abs=0.1) for r in sud)
+    skipped = [n for n in payload["notes"] if n.startswith("Via Nord") and "not humped" in n]
+    free_v85 = v85_between_humps_kmh(make_profile("sinusoidal", 0.1, 3.7), 2000.0, 30.0)
+    assert free_v85 < 40
+    assert skipped == [
+        "Via Nord, J1N -> J1: not humped: drivers stay below 40 km/h without humps on a 30 km/h "
+        f"street at any spacing up to 2000 m (V85 {free_v85:.1f} km/h); no humps needed for it"
+    ]  # one note for the two-way street
+    assert {h.edge_id for h in read_humps(out, load_net(named_net))} == {"S1", "-S1"}
+    # nothing to hump at all: refused in one line, no file written
+    code, _, err = run(
+        [
+            "place",
+            "--net",
+            str(named_net),
+            "--street",
+            "Via Nord",
+            "--target-v85-kmh",
+            "40",
+            *DESIGN,
+            "-o",
+            str(tmp_path / "none.add.xml"),
+        ],
+        capsys,
+    )
+    assert code == 2 and len(err.splitlines()) == 1 and "no street of the selection" in err
+    assert not (tmp_path / "none.add.xml").exists()
+
+
+def test_spacings_below_the_guidelines_are_refused_or_warned(named_net, tmp_path, capsys):
+    """Below MIN_SPACING_M (20 m, UK guidance) humpsim places none: an explicit --spacing-m is
+    refused, a street whose V85 target needs it is skipped with a note; below
+    PRACTICAL_SPACING_M (61 m, US practice) they are placed with a warning."""
+    assert (MIN_SPACING_M, PRACTICAL_SPACING_M) == (20.0, 61.0)
+    chain = ["--net", str(CORRIDOR), "--edges", "E0", "E1"]
+    code, _, err = run(["place", *chain, "--spacing-m", "15", *DESIGN, "-o", "x.xml"], capsys)
+    assert code == 2 and len(err.splitlines()) == 1
+    assert "--spacing-m 15: humps 15.0 m apart are closer than the 20 m UK guidance" in err
+    payload, err, _ = _place(capsys, tmp_path, *chain, "--spacing-m", "40")
+    assert len(payload["humps"]) > 0
+    assert any(
+        "40.0 m apart: closer than the 61 m (200 ft) US practice" in n for n in payload["notes"]
+    )
+    assert "note: --spacing-m 40: humps 40.0 m apart" in err
+    # A V85 of 23 km/h needs the 0.1 x 3.7 m hump about 13 m apart on a 50 km/h street.
+    profile = make_profile("sinusoidal", 0.1, 3.7)
+    assert spacing_for_v85_m(profile, 23.0, 50.0) < MIN_SPACING_M
+    code, _, err = run(["place", *chain, "--target-v85-kmh", "23", *DESIGN, "-o", "x.xml"], capsys)
+    assert code == 2 and len(err.splitlines()) == 1 and "closer than the 20 m UK guidance" in err
+    area = ["--net", str(named_net), "--road-type", "highway.residential"]
+    code, _, err = run(["place", *area, "--target-v85-kmh", "23", *DESIGN, "-o", "y.xml"], capsys)
+    # Via Nord (30 km/h) needs humps even closer; Via Sud as the corridor: none humped
+    assert code == 2 and "no street of the selection was humped" in err
+    near, err, _ = _place(capsys, tmp_path, *chain, "--target-v85-kmh", "27")
+    assert near["streets"][0]["spacing_m"] < PRACTICAL_SPACING_M and len(near["humps"]) > 0
+    assert "US practice" in err
 
 
 # --- 6. XML written safely ----------------------------------------------------------------

@@ -14,6 +14,7 @@ from pathlib import Path
 import pandas as pd
 
 from cli_helpers import run
+from humpsim.study.study import STUDY_LOCK
 from humpsim.traffic.run import MARKER
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -104,6 +105,7 @@ def test_second_study_process_on_one_directory_is_refused(tmp_path, capsys):
     stdout, stderr = first.communicate(timeout=300)
     assert first.returncode == 0, stderr
     assert "1 runs done" in stdout and "0 failed" in stdout
+    assert not (out / STUDY_LOCK).exists()  # the refused study left the first one's lock be
 
 
 def test_keep_failed_still_exits_nonzero_and_broken_files_are_named(tmp_path, capsys):
@@ -138,8 +140,10 @@ def test_interrupted_run_is_recorded_so_and_rerun(tmp_path, capsys):
     wait_for(lambda: run_in_flight(out))
     run_dir, _ = run_in_flight(out)
     process.send_signal(signal.SIGINT)
-    process.communicate(timeout=120)
+    _, stderr = process.communicate(timeout=120)
     assert process.returncode == 130
+    assert "the same command resumes the study" in stderr or "rerun to resume" in stderr
+    assert not (out / STUDY_LOCK).exists()
     assert (run_dir / "interrupted.json").is_file() and not (run_dir / "error.json").exists()
     assert not list(run_dir.glob(".result.partial-*"))
     code, _, err = run(["study", str(study), "--out", str(out), "--quiet", "--keep-failed"], capsys)

@@ -619,7 +619,8 @@ def spacing_for_v85_m(
         )
     if excess(max_spacing_m) < 0:
         raise HumpsNotNeeded(
-            f"--target-v85-kmh {target_v85_kmh:g}: drivers stay below it on a "
+            f"--target-v85-kmh {target_v85_kmh:g}: drivers stay below {target_v85_kmh:g} "
+            f"km/h without humps on a "
             f"{speed_limit_kmh:.0f} km/h street at any spacing up to "
             f"{max_spacing_m:g} m (V85 "
             f"{v85_between_humps_kmh(profile, max_spacing_m, speed_limit_kmh, model):.1f} "
