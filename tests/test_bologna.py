@@ -188,3 +188,35 @@ def test_vehicles_without_a_ride_model_are_left_out_and_counted(bologna):
     ]
     assert arrived
     assert 0 < sum(pairs[v] for v in arrived) <= counted["ignoring"] <= sum(pairs.values())
+
+
+def test_every_hump_of_the_scheme_has_its_row_and_the_counts_agree(bologna):
+    """Every POI of the two hump files (both directions twice) is a row of
+    summary_by_hump.csv, those nobody crossed in the 600 s with 0 crossings; run.json and the
+    terminal count the same; without a corridor nothing corridor-shaped is written."""
+    folder, _, result, meta, crossings, out = bologna
+    declared, directional = [], set()
+    for path in (folder / "humps.add.xml", folder.parent / "bus.humps.add.xml"):
+        for poi in ET.parse(path).getroot().iter("poi"):
+            declared.append(poi.get("id"))
+            directional.add(poi.get("id"))
+            params = {p.get("key"): p.get("value") for p in poi.iter("param")}
+            if params.get("both_directions") == "true":
+                directional.add(f"{poi.get('id')}@reverse")
+    by_hump = pd.read_csv(result / "summary_by_hump.csv")
+    assert len(by_hump) == len(directional) and set(by_hump.hump_id) == directional
+    assert by_hump.crossings.sum() == len(crossings) == meta["crossings"]
+    idle = set(by_hump.hump_id[by_hump.crossings == 0])
+    assert idle == directional - set(crossings.hump_id) and idle  # some see no car in 600 s
+    assert meta["humps"]["declared"] == len(declared)
+    assert meta["humps"]["directional"] == len(directional)
+    assert meta["humps"]["crossed"] == len(directional) - len(idle)
+    assert set(meta["humps"]["no_traffic"]) == idle
+    assert (
+        f"humps: {len(declared)} in the hump file(s), {len(directional)} directional "
+        f"({len(directional) - len(declared)} serve both directions); "
+        f"{len(directional) - len(idle)} of the {len(directional)} crossed by traffic, "
+        f"{len(idle)} carried none"
+    ) in out
+    assert not list(result.glob("speed_along_corridor.*"))
+    assert "NaN" not in out and "no [corridor] edges in the scenario" in out
