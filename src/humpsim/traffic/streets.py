@@ -706,7 +706,7 @@ def place_streets(
                     notes.append(
                         f"{street}, {_direction(chain)}: "
                         + ("not humped: " if kind == "refused" else "")
-                        + f"{text} for V85 {target_v85_kmh:g} km/h"
+                        + f"for a V85 of {target_v85_kmh:g} km/h {text}"
                     )
                     if kind == "refused":
                         spacing, v85 = None, None
