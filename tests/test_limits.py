@@ -90,8 +90,9 @@ def test_place_spacing_too_small(tmp_path, capsys):
             str(out),
         ],
         capsys,
-        "spacing_m",
+        "--spacing-m",
         "1e-09",
+        "closer than the 20 m UK guidance",
     )
     assert not out.exists()
 

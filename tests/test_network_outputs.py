@@ -148,10 +148,10 @@ def test_humps_raise_co2_per_vehicle_km_on_the_humped_street_only(flat_run):
 
 
 def test_per_street_figures_without_a_corridor(flat_run):
-    """No [corridor] and no flows: the corridor figures are NaN, the humped streets' are not.
-    Baseline travel time along the humped chain: its length at the limit."""
+    """No [corridor] and no flows: the corridor figures are left out, the humped streets' are
+    there. Baseline travel time along the humped chain: its length at the limit."""
     by_design = pd.read_csv(flat_run.out_dir / "summary_by_design.csv").iloc[0]
-    assert np.isnan(by_design.mean_travel_time_s)
+    assert "mean_travel_time_s" not in by_design.index
     street = [c for c in by_design.index if c.startswith(("street_", "baseline_street_"))]
     assert len(street) == len(network_outputs.STREET_COLUMNS)
     assert np.isfinite(by_design[street].astype(float)).all()
