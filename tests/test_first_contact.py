@@ -74,3 +74,20 @@ vehicles_per_hour = 600
         "(a result already there is kept as it was)"
     ]
     assert not out.exists() and not list(tmp_path.glob(".out.*"))
+
+
+def test_a_run_in_which_nobody_reaches_a_hump_reports_every_hump(tmp_path, capsys):
+    """A run too short for any vehicle to reach a hump (1 s) is a result, not a crash: every
+    hump of the file has a row with 0 crossings."""
+    import pandas as pd
+
+    scenario = tmp_path / "short.toml"
+    scenario.write_text(
+        f'duration_s = 1\n[sumo]\nnet = "{CORRIDOR}"\n[humps]\nfile = "{HUMPS}"\n'
+        '[[demand.flow]]\nedges = ["E0", "E1", "E2", "E3"]\nvehicles_per_hour = 600\n'
+        '[corridor]\nedges = ["E0", "E1", "E2", "E3"]\n'
+    )
+    code, _, err = run(["run", str(scenario), "--out", str(tmp_path / "out"), "--quiet"], capsys)
+    assert code == 0, err
+    by_hump = pd.read_csv(tmp_path / "out" / "summary_by_hump.csv")
+    assert len(by_hump) == 16 and (by_hump.crossings == 0).all()

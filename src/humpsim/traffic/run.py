@@ -848,9 +848,10 @@ def _read_fcd(path, starts):
     frame = frame[edge.isin(starts.keys())]
     return pd.DataFrame(
         {
-            "time_s": frame.timestep_time,
+            "time_s": frame.timestep_time.astype(float),
             "vehicle_id": frame.vehicle_id,
-            "distance_m": edge[frame.index].map(starts) + frame.vehicle_pos,
+            # as floats also when no vehicle was seen (an empty column keeps the ids' dtype)
+            "distance_m": edge[frame.index].map(starts).astype(float) + frame.vehicle_pos,
             "speed_kmh": frame.vehicle_speed * 3.6,
         }
     )
