@@ -252,8 +252,9 @@ def test_a_midway_survey_alone_fixes_the_acceleration_with_a_warning(tmp_path, c
 
 
 def test_the_driver_file_reaches_run_and_design(tmp_path, capsys):
-    """driver.toml's parameters are the model of `run --driver`, of `[driver] file` and of
-    `design --driver` (a more tolerant driver crosses faster: a higher V85)."""
+    """driver.toml's parameters are the model of `run --driver`, of `[driver] file`, of
+    `design --driver` (a more tolerant driver crosses faster: a higher V85) and of
+    `place --driver` (so its V85 target needs closer humps)."""
     driver = tmp_path / "driver.toml"
     driver.write_text('[driver]\nmodel = "field"\ntolerance_median_g = 0.6\n')
     from humpsim import formats
@@ -294,6 +295,19 @@ def test_the_driver_file_reaches_run_and_design(tmp_path, capsys):
         return json.loads(out)["designs"][0]["v85_cars_kmh"]
 
     assert v85(["--driver", str(driver)]) > v85([]) + 3
+
+    def spacing(extra):
+        code, out, err = run_cli(
+            ["place", "--net", str(ROOT / "networks/corridor.net.xml"), "--edges", "E0", "E1",
+             "--profile", "sinusoidal", "--height-m", "0.1", "--length-m", "3.7",
+             "--target-v85-kmh", "40", "-o", str(tmp_path / "h.add.xml"), "--json", *extra],
+            capsys,
+        )  # fmt: skip
+        assert code == 0, err
+        return json.loads(out)["streets"][0]["spacing_m"]
+
+    # drivers who tolerate more cross faster: humps must be closer for the same V85
+    assert spacing(["--driver", str(driver)]) < spacing([]) - 10
 
 
 def test_ite_sample_size_formula():

@@ -198,8 +198,9 @@ def add_driver_argument(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--driver",
         metavar="FILE",
-        help="a driver-model file (`humpsim calibrate` writes driver.toml); replaces the "
-        "scenario's [driver] (default: the scenario's, else humpsim's default model)",
+        help="a driver-model file (`humpsim calibrate` writes driver.toml): the drivers "
+        "whose speeds are predicted (replaces a scenario's [driver]; default: humpsim's "
+        "default model)",
     )
 
 
@@ -503,6 +504,7 @@ def cmd_place(args: argparse.Namespace) -> None:
         bus_stop_files=args.bus_stops or (),
         bus_route_files=args.bus_routes or (),
         avoid_bus_routes=args.avoid_bus_routes,
+        model=_driver_model(args),
     )
     notes += list(report.notes)
     for note in notes:
@@ -1042,6 +1044,7 @@ def build_parser() -> argparse.ArgumentParser:
     add_profile_arguments(p)
     p.add_argument("-o", "--output", required=True, help="hump file to write (.add.xml)")
     p.add_argument("--json", action="store_true", help="JSON for machines")
+    add_driver_argument(p)
     p.set_defaults(func=cmd_place)
 
     p = sub.add_parser("check", help="validate hump files against a network")

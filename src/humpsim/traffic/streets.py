@@ -655,6 +655,7 @@ def place_streets(
     clearance_m: float = DEFAULT_CLEARANCE_M,
     keep_clear: Mapping[str, Sequence[tuple[float, float, str]]] | None = None,
     id_prefix: str = "h",
+    model: DriverModel | None = None,
 ) -> AreaReport:
     """Humps along every chain, both directions of a two-way street as one hump each.
 
@@ -693,13 +694,13 @@ def place_streets(
         spacing, v85 = spacing_m, None
         if target_v85_kmh is not None:
             try:
-                spacing = spacing_for_v85_m(profile, target_v85_kmh, limit_kmh)
+                spacing = spacing_for_v85_m(profile, target_v85_kmh, limit_kmh, model=model)
             except HumpsNotNeeded as reason:
                 skipped = str(reason).split(": ", 1)[1]
                 notes.append(f"{street}, {_direction(chain)}: not humped: {skipped}")
                 spacing = None
             else:
-                v85 = v85_between_humps_kmh(profile, spacing, limit_kmh)
+                v85 = v85_between_humps_kmh(profile, spacing, limit_kmh, model)
                 problem = spacing_problem(spacing)
                 if problem is not None:
                     kind, text = problem
@@ -801,6 +802,7 @@ def place_command(
     bus_stop_files: Iterable[str | Path] = (),
     bus_route_files: Iterable[str | Path] = (),
     avoid_bus_routes: bool = False,
+    model: DriverModel | None = None,
 ) -> AreaReport:
     """``humpsim place``: humps along one chain (``edges``, in driving order) or along every
     street of a ``selection`` (:class:`StreetFilter`), written to one hump file.
@@ -846,6 +848,7 @@ def place_command(
             clearance_m,
             keep_clear,
             id_prefix,
+            model,
         )
     else:
         if zone_poly is not None:
@@ -876,6 +879,7 @@ def place_command(
             clearance_m,
             keep_clear,
             id_prefix,
+            model,
         )
         if not report.humps and report.rows:
             unplaced = [note for note in report.notes if ": not humped: " in note]
@@ -900,6 +904,7 @@ def _place_chain(
     clearance_m,
     keep_clear,
     id_prefix,
+    model=None,
 ):
     """One chain given by the user, as :func:`place_streets` reports a street."""
     chain = edge_chain(net, edge_ids, both_directions)
@@ -907,8 +912,8 @@ def _place_chain(
     notes = []
     if target_v85_kmh is not None:
         limit_kmh = max(e.getSpeed() for e in chain) * 3.6
-        spacing_m = spacing_for_v85_m(profile, target_v85_kmh, limit_kmh)
-        v85 = v85_between_humps_kmh(profile, spacing_m, limit_kmh)
+        spacing_m = spacing_for_v85_m(profile, target_v85_kmh, limit_kmh, model=model)
+        v85 = v85_between_humps_kmh(profile, spacing_m, limit_kmh, model)
         problem = spacing_problem(spacing_m)
         if problem is not None:
             kind, text = problem
