@@ -307,7 +307,9 @@ def test_the_driver_file_reaches_run_and_design(tmp_path, capsys):
         return json.loads(out)["streets"][0]["spacing_m"]
 
     # drivers who tolerate more cross faster: humps must be closer for the same V85
-    assert spacing(["--driver", str(driver)]) < spacing([]) - 10
+    moderate = tmp_path / "moderate.toml"
+    moderate.write_text('[driver]\nmodel = "field"\ntolerance_median_g = 0.36\n')
+    assert spacing(["--driver", str(moderate)]) < spacing([]) - 10
 
 
 def test_ite_sample_size_formula():
