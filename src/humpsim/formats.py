@@ -375,16 +375,8 @@ class DriverFile(_Table):
 def read_driver_file(path: str | Path) -> tuple[str | None, dict]:
     """(model name, parameter overrides) of the driver-model file at ``path``; ValueError
     ``FILE: FIELD: problem`` when it is no such file."""
-    import tomllib
-
     path = Path(path)
-    try:
-        raw = tomllib.loads(path.read_text(encoding="utf-8"))
-    except FileNotFoundError:
-        raise ValueError(f"{path}: no such driver-model file") from None
-    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as error:
-        raise ValueError(f"{path}: not a TOML driver-model file: {error}") from None
-    declared = validate(DriverFile, raw, path)
+    declared = validate(DriverFile, read_toml(path), path)
     if "file" in declared.driver:
         raise ValueError(f"{path}: driver.file: a driver-model file cannot name another")
     table = validate(DriverTable, declared.driver, path)
@@ -892,6 +884,19 @@ class StudyFile(_Table):
 
 
 # --- validation and its messages -----------------------------------------------------------
+
+
+def read_toml(path: str | Path, error: type[Exception] = ValueError) -> dict:
+    """The TOML file at ``path`` as a dict; ``error`` with one line naming the file when it
+    cannot be read or is no TOML."""
+    import tomllib
+
+    try:
+        return tomllib.loads(Path(path).read_text(encoding="utf-8"))
+    except OSError as problem:
+        raise error(f"{path}: cannot read ({problem.strerror})") from None
+    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as problem:
+        raise error(f"{path}: not valid TOML: {problem}") from None
 
 
 def validate(

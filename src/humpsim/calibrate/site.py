@@ -281,15 +281,6 @@ SITE_TABLES = (
 
 def load_site_file(path: str | Path):
     """The validated :class:`SiteFile` at ``path`` (ValueError: ``FILE: FIELD: problem``)."""
-    import tomllib
+    from ..formats import read_toml, validate
 
-    from ..formats import validate
-
-    path = Path(path)
-    try:
-        raw = tomllib.loads(path.read_text(encoding="utf-8"))
-    except tomllib.TOMLDecodeError as error:
-        raise ValueError(f"{path}: not valid TOML: {error}") from None
-    except UnicodeDecodeError:
-        raise ValueError(f"{path}: not a text file") from None
-    return validate(SiteFile, raw, path)
+    return validate(SiteFile, read_toml(path), path)

@@ -13,7 +13,6 @@ from __future__ import annotations
 import dataclasses
 import math
 import re
-import tomllib
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -116,14 +115,9 @@ class Scenario:
 
 
 def read_toml(path: str | Path, error: type[Exception] | None = None) -> dict:
-    """The TOML file at ``path`` as a dict; ``error`` (default ScenarioError) names the file."""
-    error = error or ScenarioError
-    try:
-        return tomllib.loads(Path(path).read_text())
-    except OSError as problem:
-        raise error(f"{path}: cannot read ({problem.strerror})") from None
-    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as problem:
-        raise error(f"{path}: not valid TOML: {problem}") from None
+    """The TOML file at ``path`` as a dict (:func:`humpsim.formats.read_toml`); ``error``
+    (default ScenarioError) names the file."""
+    return formats.read_toml(path, error or ScenarioError)
 
 
 def load_scenario(path: str | Path) -> Scenario:
