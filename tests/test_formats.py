@@ -15,6 +15,7 @@ import pytest
 
 from cli_helpers import run
 from humpsim import formats
+from humpsim.calibrate import site
 from humpsim.calibrate.site import SITE_TABLES
 from humpsim.study.study import StudyError, load_study
 from humpsim.traffic import humps as hump_files
@@ -423,15 +424,16 @@ def test_every_field_is_described():
 
 
 @pytest.mark.parametrize(
-    "doc, tables",
+    "doc, tables, begin",
     [
-        ("scenario-format.md", formats.SCENARIO_TABLES),
-        ("study-format.md", formats.STUDY_TABLES),
-        ("calibration.md", SITE_TABLES),
+        ("scenario-format.md", formats.SCENARIO_TABLES, formats.DOC_BEGIN),
+        ("study-format.md", formats.STUDY_TABLES, formats.DOC_BEGIN),
+        ("calibration.md", SITE_TABLES, site.DOC_BEGIN),
     ],
 )
-def test_docs_field_tables_are_up_to_date(doc, tables):
-    """Regenerate with ``python -c 'from humpsim import formats; formats.write_docs("docs")'``."""
+def test_docs_field_tables_are_up_to_date(doc, tables, begin):
+    """Regenerate with ``python -c 'from humpsim import formats; formats.write_docs("docs")'``
+    and, for docs/calibration.md, ``humpsim.calibrate.site.write_docs("docs")``."""
     text = (ROOT / "docs" / doc).read_text()
-    block = text.split(formats.DOC_BEGIN, 1)[1].split("<!-- END generated -->", 1)[0]
+    block = text.split(begin, 1)[1].split("<!-- END generated -->", 1)[0]
     assert block.strip() == formats.field_tables(tables).strip()

@@ -1041,8 +1041,8 @@ def _annotation_in(model, dotted):
 
 
 def write_docs(docs_dir: str | Path) -> None:
-    """Regenerate the field tables of docs/scenario-format.md, docs/study-format.md and
-    docs/calibration.md."""
+    """Regenerate the field tables of docs/scenario-format.md and docs/study-format.md
+    (docs/calibration.md's: :func:`humpsim.calibrate.site.write_docs`)."""
     from ._generated import replace_generated_block
 
     docs_dir = Path(docs_dir)
@@ -1050,9 +1050,6 @@ def write_docs(docs_dir: str | Path) -> None:
         docs_dir / "scenario-format.md", DOC_BEGIN, field_tables(SCENARIO_TABLES)
     )
     replace_generated_block(docs_dir / "study-format.md", DOC_BEGIN, field_tables(STUDY_TABLES))
-    from .calibrate.site import SITE_TABLES  # here: the site file's schema builds on this module
-
-    replace_generated_block(docs_dir / "calibration.md", DOC_BEGIN, field_tables(SITE_TABLES))
 
 
 def _summary(doc):
