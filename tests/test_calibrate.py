@@ -355,15 +355,22 @@ def test_a_position_off_the_street_is_named(tmp_path, capsys):
 @pytest.mark.slow
 def test_worked_example_recovers_its_tolerance(tmp_path, capsys):
     """scenarios/calibration: the camera export, tube bins and a report line of a street
-    simulated with known drivers (simulate_surveys.py) give back its median tolerance."""
+    simulated with known drivers (simulate_surveys.py) give back its median tolerance, its
+    spread and its free speeds (5 % over the limit)."""
     import sys
 
     sys.path.insert(0, str(ROOT / "scenarios/calibration"))
     from simulate_surveys import KNOWN as EXAMPLE_KNOWN
 
     result = _calibrate(ROOT / "scenarios/calibration/site.toml", tmp_path, capsys)
-    inside, p = _inside(result, "tolerance_median_g", EXAMPLE_KNOWN["tolerance_median_g"])
-    assert inside, p
+    for name, value in (
+        ("tolerance_median_g", EXAMPLE_KNOWN["tolerance_median_g"]),
+        ("tolerance_sigma", 0.2),  # the field model's, not changed by the simulation
+    ):
+        inside, p = _inside(result, name, value)
+        assert inside, (name, p)
+    free = result["free_speed"]["elm-street"]
+    assert free["speed_factor_mean"]["value"] == pytest.approx(1.05, abs=0.02)
     toml = (tmp_path / "cal" / "driver.toml").read_text()
     assert "[calibration.parameters.tolerance_median_g]" in toml
 

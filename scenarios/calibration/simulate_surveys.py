@@ -27,10 +27,12 @@ KNOWN = {"tolerance_median_g": 0.34, "accel_median_ms2": 0.55}
 SPEED_FACTOR = "normc(1.05,0.12,0.2,2)"
 """The cars' free speeds: 5 % over the limit, a spread of 12 %."""
 
+SCENARIO_DURATION_S = 10800
+
 SCENARIO = f"""
 name = "elm-street-simulated"
 seed = 11
-duration_s = 5400
+duration_s = {SCENARIO_DURATION_S}
 step_length_s = 0.2
 [sumo]
 net = "{(HERE / "../../networks/corridor.net.xml").resolve()}"
@@ -97,9 +99,10 @@ def main():
     # after, midway between h5 and h6: a report's summary line
     midway = spot[(spot.run == "humps") & (spot.after_hump == "h5")].sort_values("time_s")
     midway = midway[~(midway.time_s.diff() <= 4.0)].speed_kmh  # free-flowing vehicles
+    flow = 3600 * len(crossings[crossings.hump_id == "h4"]) / float(SCENARIO_DURATION_S)
     print(
-        f"midway h5-h6 after: n = {len(midway)}, mean = {midway.mean():.1f}, "
-        f"V85 = {np.percentile(midway, 85):.1f} km/h (into site.toml)"
+        f"into site.toml: midway h5-h6 after: n = {len(midway)}, mean = {midway.mean():.1f}, "
+        f"V85 = {np.percentile(midway, 85):.1f} km/h; flow {flow:.0f} veh/h"
     )
 
 
