@@ -13,7 +13,7 @@ import time
 from pathlib import Path
 
 from cli_helpers import run
-from humpsim.traffic.run import MARKER
+from humpsim.result_dirs import MARKER
 
 ROOT = Path(__file__).resolve().parents[1]
 CORRIDOR = ROOT / "networks" / "corridor.net.xml"
@@ -103,6 +103,7 @@ def test_killed_run_leaves_nothing_for_the_next_run(tmp_path, capsys):
 CRASH_BETWEEN_RENAMES = """
 import os, sys
 from pathlib import Path
+from humpsim import result_dirs
 from humpsim.traffic import run
 
 rename = Path.rename
@@ -110,7 +111,7 @@ rename = Path.rename
 
 def rename_then_die(self, target):
     moved = rename(self, target)
-    if Path(target).name == run.PREVIOUS:  # the old result moved aside, the new not yet in
+    if Path(target).name == result_dirs.PREVIOUS:  # the old result moved aside, the new not yet in
         os._exit(137)
     return moved
 

@@ -14,8 +14,8 @@ from pathlib import Path
 import pandas as pd
 
 from cli_helpers import run
+from humpsim.result_dirs import MARKER
 from humpsim.study.study import STUDY_LOCK
-from humpsim.traffic.run import MARKER
 
 ROOT = Path(__file__).resolve().parents[1]
 SCENARIOS = ROOT / "scenarios"

@@ -18,8 +18,8 @@ import pytest
 from cli_helpers import run
 from humpsim import ride
 from humpsim.profiles import make_profile
+from humpsim.result_dirs import MARKER
 from humpsim.study.study import load_study
-from humpsim.traffic.run import MARKER
 from humpsim.vehicles import RIDE_CLASSES, get_vehicle
 
 ROOT = Path(__file__).resolve().parents[1]

@@ -679,12 +679,10 @@ def _print_network(network: dict) -> None:
 def cmd_calibrate(args: argparse.Namespace) -> None:
     from .calibrate import calibrate
     from .calibrate.outputs import parameter_rows, survey_rows, to_json, write_outputs
+    from .result_dirs import check_result_dir
 
     out_dir = Path(args.out)
-    if out_dir.exists() and any(out_dir.iterdir()) and not args.overwrite:  # before the fit
-        raise ValueError(
-            f"{out_dir}: exists and is not empty (choose another --out or pass --overwrite)"
-        )
+    check_result_dir(out_dir, args.overwrite)  # before the fit, not after its minutes
     bars = []  # made at the first resample: input errors come before it, on a line of their own
 
     def progress(done, total):

@@ -304,46 +304,16 @@ def plot_fit(result: Calibration, directory: Path) -> list[str]:
 
 
 def write_outputs(result: Calibration, out_dir: str | Path, overwrite: bool = False) -> Path:
-    """Write driver.toml, calibration.json, report.md, speeds.png and qq.png into ``out_dir``
-    (all or nothing: a new directory renamed into place; an existing one only replaced with
-    ``overwrite``, and only if humpsim wrote it)."""
-    import os
-    import shutil
-    import tempfile
+    """Write driver.toml, calibration.json, report.md, speeds.png and qq.png into ``out_dir``,
+    whole or not at all (:mod:`humpsim.result_dirs`: an existing directory is replaced only
+    with ``overwrite``, and only if humpsim wrote it)."""
+    from ..result_dirs import check_result_dir, new_result_dir
 
     out_dir = Path(out_dir)
-    marker = ".humpsim-calibration"
-    if out_dir.exists() and not out_dir.is_dir():
-        raise ValueError(f"{out_dir}: exists and is not a directory (choose another --out)")
-    if out_dir.exists() and any(out_dir.iterdir()):
-        if not overwrite:
-            raise ValueError(
-                f"{out_dir}: exists and is not empty (choose another --out or pass --overwrite)"
-            )
-        if not (out_dir / marker).is_file():
-            raise ValueError(
-                f"{out_dir}: not a humpsim calibration directory (no {marker} in it); "
-                "--overwrite replaces only those: choose another --out"
-            )
-    out_dir.parent.mkdir(parents=True, exist_ok=True)
-    work = Path(tempfile.mkdtemp(prefix=f".{out_dir.name}.partial-", dir=out_dir.parent))
-    umask = os.umask(0)
-    os.umask(umask)
-    os.chmod(work, 0o777 & ~umask)  # mkdtemp's 0700 would hide the results from colleagues
-    try:
-        (work / marker).write_text(__version__ + "\n")
+    check_result_dir(out_dir, overwrite)
+    with new_result_dir(out_dir) as work:
         (work / "driver.toml").write_text(driver_toml(result))
         (work / "calibration.json").write_text(json.dumps(to_json(result), indent=2) + "\n")
         plots = plot_fit(result, work)
         (work / "report.md").write_text(report_markdown(result, plots))
-        if out_dir.exists():
-            old = out_dir.with_name(f".{out_dir.name}.old-{os.getpid()}")
-            out_dir.rename(old)
-            work.rename(out_dir)
-            shutil.rmtree(old, ignore_errors=True)
-        else:
-            work.rename(out_dir)
-    except BaseException:
-        shutil.rmtree(work, ignore_errors=True)
-        raise
     return out_dir

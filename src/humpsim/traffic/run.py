@@ -1,20 +1,11 @@
 """One scenario end to end: the no-hump baseline, the hump run, the ride evaluation of every
-crossing, summaries, plots and ``run.json``.
-
-Results are written into a temporary sibling of the output directory and moved into place
-only when complete, so an interrupted or failed run never leaves a directory that looks
-finished, and an existing result is replaced only by a complete one. Every directory humpsim
-writes holds a marker file (:data:`MARKER`) naming the process that wrote it: ``overwrite``
-replaces only such a directory, and a later run removes the leftovers of a killed one (see
-:func:`recover_leftovers`).
+crossing, summaries, plots and ``run.json``, written whole or not at all
+(:mod:`humpsim.result_dirs`).
 """
 
 from __future__ import annotations
 
 import json
-import os
-import shutil
-import socket
 import sys
 import time
 from collections.abc import Iterable, Sequence
@@ -25,9 +16,9 @@ from typing import TYPE_CHECKING
 import numpy as np
 import pandas as pd
 
-from .. import __version__, comfort, ride
-from ..filemodes import usual_mkdtemp
+from .. import comfort, ride
 from ..provenance import provenance
+from ..result_dirs import check_result_dir, new_result_dir
 from ..tables import write_csv
 from ..vehicles import flat_parameters
 from . import baseline as baselines
@@ -45,14 +36,6 @@ from .simulate import (
 )
 
 PERCENTILE_85 = 85.0
-
-MARKER = ".humpsim-output"
-"""The file in every directory humpsim writes results into: JSON with the writing process's
-``pid`` and ``host``."""
-
-PREVIOUS = ".humpsim-previous"
-"""Where a replaced result waits, inside the new one, while the new one moves into place."""
-
 
 if TYPE_CHECKING:  # annotations only: sumolib is imported after `import sumo` (simulate)
     import sumolib
@@ -116,19 +99,7 @@ def run_scenario(
     if not isinstance(scenario, scenario_files.Scenario):
         scenario = scenario_files.load_scenario(scenario)
     out_dir = Path(out_dir)
-    recover_leftovers(out_dir)
-    if out_dir.exists() and not out_dir.is_dir():
-        raise ValueError(f"{out_dir}: exists and is not a directory (choose another --out)")
-    if out_dir.exists() and any(out_dir.iterdir()):
-        if not options.overwrite:
-            raise ValueError(
-                f"{out_dir}: exists and is not empty (choose another --out or pass --overwrite)"
-            )
-        if not (out_dir / MARKER).is_file():
-            raise ValueError(
-                f"{out_dir}: not a humpsim result directory (no {MARKER} in it); "
-                "--overwrite replaces only those: choose another --out"
-            )
+    check_result_dir(out_dir, options.overwrite)
     net = hump_files.load_net(scenario.net)
     for path in scenario.humps_files:
         utf8_file(path)
@@ -141,86 +112,19 @@ def run_scenario(
                 f"{scenario.path}: corridor.edges: {error}"
             ) from None
     check_before_sumo(scenario, net, own_option_names(scenario))
-    out_dir.parent.mkdir(parents=True, exist_ok=True)
     # Without an end the run lasts until its demand is done: the bar counts to the last departure.
     last_departure = (
         None if scenario.end_s is not None else scenario_files.last_departure_s(scenario)
     )
-    work = usual_mkdtemp(f".{out_dir.name}.partial-", out_dir.parent)
-    try:
-        _write_marker(work)
+    with new_result_dir(out_dir) as work:
         # The bar is closed before any error is printed, so the message stands on its own line.
         total = 2 * _span_s(scenario, last_departure)
         with _progress_bar(options.progress, total=total) as bar:
             result = _simulate_and_evaluate(
                 scenario, net, humps, work, out_dir, bar, options, last_departure
             )
-        _replace_dir(work, out_dir)
-    except BaseException:
-        shutil.rmtree(work, ignore_errors=True)
-        raise
     result.out_dir = out_dir
     return result
-
-
-def _write_marker(directory):
-    owner = {"pid": os.getpid(), "host": socket.gethostname(), "humpsim_version": __version__}
-    (directory / MARKER).write_text(json.dumps(owner) + "\n")
-
-
-def _stale(directory) -> bool:
-    """Whether ``directory`` was written by a humpsim process of this host that is no longer
-    running (its marker names it). Anything else (no marker, another host, a live process)
-    is not demonstrably a leftover and is left alone."""
-    try:
-        owner = json.loads((directory / MARKER).read_text())
-        pid, host = int(owner["pid"]), owner["host"]
-    except (OSError, ValueError, KeyError, TypeError):
-        return False
-    if host != socket.gethostname() or pid == os.getpid():
-        return False
-    try:
-        os.kill(pid, 0)
-    except ProcessLookupError:
-        return True
-    except PermissionError:  # alive, another user's
-        return False
-    return False
-
-
-def recover_leftovers(out_dir: str | Path) -> None:
-    """Undo what a killed run into ``out_dir`` left behind: a result it was replacing is put
-    back if ``out_dir`` went missing (a kill between the two renames of
-    :func:`_replace_dir`), else deleted; its unfinished ``.partial-`` directories are
-    deleted. Only directories whose marker names a dead process of this host are touched."""
-    out_dir = Path(out_dir)
-    if not out_dir.parent.is_dir():
-        return
-    for partial in sorted(out_dir.parent.glob(f".{out_dir.name}.partial-*")):
-        if not (partial.is_dir() and _stale(partial)):
-            continue
-        previous = partial / PREVIOUS
-        if previous.is_dir() and not out_dir.exists():
-            previous.rename(out_dir)
-        shutil.rmtree(partial, ignore_errors=True)
-    if (out_dir / PREVIOUS).is_dir() and _stale(out_dir):
-        shutil.rmtree(out_dir / PREVIOUS, ignore_errors=True)
-
-
-def _replace_dir(new, target):
-    """Move the finished ``new`` directory to ``target``, replacing an old one only now.
-    The old one first moves inside ``new``, so that at every instant one of the two names
-    holds it and a kill leaves something :func:`recover_leftovers` can put right."""
-    if target.exists():
-        target.rename(new / PREVIOUS)
-        try:
-            new.rename(target)
-        except BaseException:
-            (new / PREVIOUS).rename(target)  # the caller deletes ``new``: not the old result
-            raise
-        shutil.rmtree(target / PREVIOUS, ignore_errors=True)
-    else:
-        new.rename(target)
 
 
 def _span_s(scenario, last_departure):
