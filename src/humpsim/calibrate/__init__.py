@@ -285,8 +285,7 @@ def _binned_statistics(survey: SurveyData) -> dict[str, float]:
     mid = (survey.low_kmh + survey.high_kmh) / 2
     weights = survey.count / survey.count.sum()
     mean = float(np.sum(mid * weights))
-    cumulative = np.concatenate([[0.0], np.cumsum(weights)])
-    edges = np.concatenate([[survey.low_kmh[0]], survey.high_kmh])
+    edges, cumulative = survey.observed_cdf()
     return {
         "mean_kmh": mean,
         "median_kmh": float(np.interp(0.5, cumulative, edges)),

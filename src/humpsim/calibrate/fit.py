@@ -76,6 +76,14 @@ class SiteGeometry:
     hump_names: list[str]
     hold_out: bool
 
+    def street_of(self, survey: SurveyData) -> Street:
+        """The street as ``survey``'s vehicles drive it: in its direction, and without humps
+        for a survey before they were built."""
+        street = self.backward if survey.position.backward else self.forward
+        if survey.position.kind == "free":
+            return Street(street.speed_limit_kmh, (), ())
+        return street
+
 
 @dataclass
 class Problem:
@@ -92,9 +100,8 @@ class Problem:
     """Per survey label: the traffic correction (:func:`update_traffic_corrections`)."""
 
     def street(self, survey: SurveyData) -> Street:
-        """The street as the survey's vehicles drive it."""
-        site = self.sites[survey.site]
-        return site.backward if survey.position.backward else site.forward
+        """:meth:`SiteGeometry.street_of` the survey's site."""
+        return self.sites[survey.site].street_of(survey)
 
 
 @dataclass
@@ -109,16 +116,6 @@ class Fit:
 # --- the likelihood ----------------------------------------------------------------------------
 
 
-def _street_and_distance(problem: Problem, survey: SurveyData) -> tuple[Street, float]:
-    """The street as the survey's vehicles drive it (without humps before they were built)
-    and the survey's distance [m] along it."""
-    street = problem.street(survey)
-    position = survey.position
-    if position.kind == "free":
-        return Street(street.speed_limit_kmh, (), ()), position.distance_m
-    return street, position.distance_m
-
-
 def predicted_cdf(
     problem: Problem, model: DriverModel, survey: SurveyData, factor, memo: dict | None = None
 ) -> np.ndarray:
@@ -127,9 +124,14 @@ def predicted_cdf(
     speed there on its own (:func:`.predict.simulated_speeds_kmh`), times its traffic
     correction (:func:`update_traffic_corrections`), of the drivers the survey's headway
     filter keeps."""
-    street, _ = _street_and_distance(problem, survey)
     speeds = predict.simulated_speeds_kmh(
-        model, street, survey.position, survey.ride_class, factor, problem.draws, memo
+        model,
+        problem.street(survey),
+        survey.position,
+        survey.ride_class,
+        factor,
+        problem.draws,
+        memo,
     )
     correction = problem.corrections.get(survey.label)
     if correction is not None:
@@ -149,7 +151,7 @@ def update_traffic_corrections(problem: Problem, estimate: Fit) -> None:
     for survey in problem.surveys:
         if survey.vehicles_per_hour is None:
             continue  # drivers meet no one: no correction
-        street, distance = _street_and_distance(problem, survey)
+        street = problem.street(survey)
         factor = estimate.speed_factors[survey.site]
         memo: dict = {}
         alone = predict.simulated_speeds_kmh(
@@ -158,7 +160,7 @@ def update_traffic_corrections(problem: Problem, estimate: Fit) -> None:
         in_traffic, headways = predict.simulated_stream(
             model,
             street,
-            np.array([distance]),
+            np.array([survey.position.distance_m]),
             survey.ride_class,
             factor,
             problem.draws,
@@ -182,23 +184,13 @@ def survey_log_likelihood(survey: SurveyData, cdf: np.ndarray) -> float:
         p = np.maximum(p / max(above, 1e-300), 1e-12)
         return float(np.sum(survey.count * np.log(p)))
     total = 0.0
-    sd = survey.summary_sd_kmh or predicted_sd_kmh(cdf)
+    sd = survey.summary_sd_kmh or predict.sd_kmh(cdf)
     for stat, value in survey.summaries.items():
         percentile = SUMMARY_STATISTICS[stat]
-        pred = (
-            predict.mean_kmh(cdf)
-            if percentile is None
-            else float(predict.quantile_kmh(cdf, percentile / 100))
-        )
+        pred = predict.statistic_kmh(cdf, percentile)
         se = max(summary_standard_error_kmh(sd, survey.summary_n, percentile), 0.05)
         total += -0.5 * ((value - pred) / se) ** 2 - math.log(se)
     return total
-
-
-def predicted_sd_kmh(cdf: np.ndarray) -> float:
-    density = np.diff(cdf, prepend=0.0)
-    mean = float((density * predict.GRID_KMH).sum())
-    return float(np.sqrt(max((density * (predict.GRID_KMH - mean) ** 2).sum(), 1e-6)))
 
 
 def response_model(base: DriverModel, response: dict[str, float]) -> DriverModel:
@@ -373,7 +365,7 @@ def identifiable(
     on_hump = any(s.position.kind == "hump" or _on_a_hump(s, sites) for s in after)
     between = any(s.position.kind != "hump" and not _on_a_hump(s, sites) for s in after)
     lengths = {
-        round(_street(s, sites).profiles[s.position.index].length_m, 2)
+        round(sites[s.site].street_of(s).profiles[s.position.index].length_m, 2)
         for s in after
         if s.position.kind == "hump"
     }
@@ -433,14 +425,9 @@ def identifiable(
     return free, warnings
 
 
-def _street(survey: SurveyData, sites) -> Street:
-    site = sites[survey.site]
-    return site.backward if survey.position.backward else site.forward
-
-
 def _on_a_hump(survey: SurveyData, sites) -> bool:
     if survey.position.kind != "point":
         return False
-    street = _street(survey, sites)
+    street = sites[survey.site].street_of(survey)
     x = survey.position.distance_m
     return any(abs(x - c) <= p.length_m / 2 for c, p in zip(street.centres_m, street.profiles))

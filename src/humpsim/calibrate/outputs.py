@@ -251,8 +251,7 @@ def plot_fit(result: Calibration, directory: Path) -> list[str]:
             shares = np.arange(1, len(ordered) + 1) / len(ordered)
             axis.step(ordered, shares * 100, where="post", color="C1", label="observed")
         elif s.has_distribution:
-            edges = np.concatenate([[s.low_kmh[0]], s.high_kmh])
-            observed = np.concatenate([[0.0], np.cumsum(s.count) / s.count.sum()])
+            edges, observed = s.observed_cdf()
             axis.plot(edges, observed * 100, "o-", ms=3, color="C1", label="observed (bins)")
         else:
             for stat, value in s.summaries.items():
@@ -283,8 +282,7 @@ def plot_fit(result: Calibration, directory: Path) -> list[str]:
         if s.speeds_kmh is not None:
             observed = np.quantile(s.speeds_kmh, shares)
         elif s.has_distribution:
-            edges = np.concatenate([[s.low_kmh[0]], s.high_kmh])
-            cumulative = np.concatenate([[0.0], np.cumsum(s.count) / s.count.sum()])
+            edges, cumulative = s.observed_cdf()
             observed = np.interp(shares, cumulative, edges)
         else:
             continue

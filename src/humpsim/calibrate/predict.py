@@ -68,7 +68,8 @@ class Street:
 
 @dataclass(frozen=True)
 class CommonDraws:
-    """Standard normal and uniform variates of ``n`` drivers, drawn once per fit."""
+    """Standard normal (desired speeds) and exponential (arrival gaps) variates of ``n``
+    drivers, drawn once per fit."""
 
     speed_z: np.ndarray
     gap_e: np.ndarray
@@ -105,18 +106,10 @@ def simulated_speeds_kmh(
     v0 = desired_speeds_kmh(street.speed_limit_kmh, *speed_factor, draws.speed_z)
     if position.kind == "free":
         return v0
-    memo = {} if memo is None else memo
-    if ("drivers", ride_class) not in memo:
-        rng = np.random.default_rng([draws.seed, 2])
-        memo["drivers", ride_class] = model.draw(rng, len(v0), ride_class)
-    drivers = memo["drivers", ride_class]
-    vehicle = get_vehicle(ride_class)
+    drivers = _drivers(model, ride_class, draws, memo)
 
     def crossing(k):
-        key = ("crossing", ride_class, id(street.profiles[k]))
-        if key not in memo:
-            memo[key] = model.crossing_speed_kmh(street.profiles[k], vehicle, drivers)
-        return np.minimum(v0, memo[key])
+        return _crossing_kmh(model, street.profiles[k], ride_class, drivers, v0, memo)
 
     if position.kind == "hump":
         return crossing(position.index)
@@ -138,10 +131,34 @@ def simulated_speeds_kmh(
         k = after[0]
         ahead_m = street.centres_m[k] - half[k] - x
         v_next = crossing(k)
-        anticipation = model.anticipation_m if model.anticipation_m is not None else np.inf
-        rate = braking_rate_ms2(v0, v_next, drivers.decel_ms2, anticipation)
+        rate = braking_rate_ms2(v0, v_next, drivers.decel_ms2, _anticipation_m(model))
         speed = np.minimum(speed, np.sqrt((v_next / 3.6) ** 2 + 2 * rate * ahead_m))
     return speed * 3.6
+
+
+def _drivers(model: DriverModel, ride_class: str, draws: CommonDraws, memo: dict | None):
+    """The fit's drivers of ``ride_class`` under ``model``, drawn once per ``memo`` (common
+    random numbers: the same seed whatever the parameters)."""
+    memo = {} if memo is None else memo
+    if ("drivers", ride_class) not in memo:
+        rng = np.random.default_rng([draws.seed, 2])
+        memo["drivers", ride_class] = model.draw(rng, len(draws.speed_z), ride_class)
+    return memo["drivers", ride_class]
+
+
+def _crossing_kmh(model, profile, ride_class, drivers, v0_kmh, memo) -> np.ndarray:
+    """Each driver's crossing speed [km/h] of ``profile``, at most its desired speed
+    ``v0_kmh``; the model's own speed kept in ``memo`` per design."""
+    memo = {} if memo is None else memo
+    key = ("crossing", ride_class, id(profile))
+    if key not in memo:
+        memo[key] = model.crossing_speed_kmh(profile, get_vehicle(ride_class), drivers)
+    return np.minimum(v0_kmh, memo[key])
+
+
+def _anticipation_m(model: DriverModel) -> float:
+    """How far ahead [m] the model's drivers start braking at most (inf: no limit)."""
+    return model.anticipation_m if model.anticipation_m is not None else np.inf
 
 
 MIN_HEADWAY_S = 1.0
@@ -175,31 +192,22 @@ def simulated_stream(
     crosses the humps at the slow one's speed, and its headway is short. ``memo`` (a dict kept
     while ``model`` is unchanged) saves drawing the drivers again for each survey.
     """
-    v0 = desired_speeds_kmh(street.speed_limit_kmh, *speed_factor, draws.speed_z) / 3.6
-    n = len(v0)
-    memo = {} if memo is None else memo
-    if ("drivers", ride_class) not in memo:
-        rng = np.random.default_rng([draws.seed, 2])
-        memo["drivers", ride_class] = model.draw(rng, n, ride_class)
-    drivers = memo["drivers", ride_class]
-    vehicle = get_vehicle(ride_class)
-    k = len(street.profiles)
-    crossing = np.empty((n, k))
-    rate = np.empty((n, k))
-    anticipation = model.anticipation_m if model.anticipation_m is not None else np.inf
-    for j, profile in enumerate(street.profiles):
-        key = ("crossing", ride_class, id(profile))
-        if key not in memo:
-            memo[key] = model.crossing_speed_kmh(profile, vehicle, drivers)
-        crossing[:, j] = np.minimum(v0 * 3.6, memo[key]) / 3.6
-        rate[:, j] = braking_rate_ms2(
-            v0 * 3.6, crossing[:, j] * 3.6, drivers.decel_ms2, anticipation
-        )
+    v0_kmh = desired_speeds_kmh(street.speed_limit_kmh, *speed_factor, draws.speed_z)
+    v0 = v0_kmh / 3.6
+    drivers = _drivers(model, ride_class, draws, memo)
+    crossing_kmh = np.column_stack(
+        [_crossing_kmh(model, p, ride_class, drivers, v0_kmh, memo) for p in street.profiles]
+        or [np.empty((len(v0), 0))]
+    )
+    rate = braking_rate_ms2(
+        v0_kmh[:, None], crossing_kmh, drivers.decel_ms2[:, None], _anticipation_m(model)
+    )
+    crossing = crossing_kmh / 3.6
     length_m = VEHICLE_LENGTH_M[ride_class]
     centres = np.asarray(street.centres_m, dtype=float)
     halves = np.array([p.length_m / 2 for p in street.profiles])
     if vehicles_per_hour is None:
-        gaps = np.full(n, 1e6)  # no driver ever meets another
+        gaps = np.full(len(v0), 1e6)  # no driver ever meets another
     else:
         mean_gap = max(3600.0 / vehicles_per_hour - MIN_HEADWAY_S, 1e-3)
         gaps = MIN_HEADWAY_S + mean_gap * draws.gap_e
@@ -333,3 +341,17 @@ def mean_kmh(cdf: np.ndarray, truncation_kmh: float = 0.0) -> float:
     above = GRID_KMH > truncation_kmh
     total = density[above].sum()
     return float((density[above] * GRID_KMH[above]).sum() / max(total, 1e-12))
+
+
+def sd_kmh(cdf: np.ndarray) -> float:
+    """Standard deviation [km/h] of the distribution."""
+    density = np.diff(cdf, prepend=0.0)
+    mean = float((density * GRID_KMH).sum())
+    return float(np.sqrt(max((density * (GRID_KMH - mean) ** 2).sum(), 1e-6)))
+
+
+def statistic_kmh(cdf: np.ndarray, percentile: float | None) -> float:
+    """The distribution's mean (``percentile`` None) or ``percentile`` [%] speed [km/h]."""
+    if percentile is None:
+        return mean_kmh(cdf)
+    return float(quantile_kmh(cdf, percentile / 100))

@@ -91,6 +91,12 @@ class SurveyData:
     def n(self) -> int:
         return int(self.count.sum()) if self.has_distribution else self.summary_n
 
+    def observed_cdf(self) -> tuple[np.ndarray, np.ndarray]:
+        """(speeds [km/h], share of the vehicles slower [-]) at the intervals' edges, for
+        data with a distribution (the first interval's lower edge, then each upper edge)."""
+        edges = np.concatenate([[self.low_kmh[0]], self.high_kmh])
+        return edges, np.concatenate([[0.0], np.cumsum(self.count) / self.count.sum()])
+
     def resampled(self, rng: np.random.Generator) -> SurveyData:
         """A bootstrap copy: counts drawn multinomially from the observed shares (vehicles
         resampled with replacement), or summaries drawn about their values with their

@@ -22,7 +22,7 @@ from ..drivers.observations import Observation
 from . import predict
 from .fit import DEFAULT_SPEED_FACTOR, Problem, SiteGeometry, fit_once, predicted_cdf
 from .predict import CommonDraws, Street
-from .surveys import ASSUMED_SUMMARY_N, Position, SurveyData
+from .surveys import ASSUMED_SUMMARY_N, SUMMARY_STATISTICS, Position, SurveyData
 
 STATISTIC_FIELDS = {"v85": "v85_kmh", "mean": "mean_kmh", "median": "median_kmh"}
 START_M = 100.0
@@ -56,11 +56,7 @@ def _site_and_survey(o: Observation) -> tuple[SiteGeometry, SurveyData]:
 
 def _predicted_kmh(problem, model, survey) -> float:
     cdf = predicted_cdf(problem, model, survey, DEFAULT_SPEED_FACTOR)
-    stat = next(iter(survey.summaries))
-    if stat == "mean_kmh":
-        return predict.mean_kmh(cdf)
-    share = {"v85_kmh": 0.85, "median_kmh": 0.5}[stat]
-    return float(predict.quantile_kmh(cdf, share))
+    return predict.statistic_kmh(cdf, SUMMARY_STATISTICS[next(iter(survey.summaries))])
 
 
 def transfer_table(drivers: int = 8000, seed: int = 1) -> list[dict]:
