@@ -272,6 +272,35 @@ def test_held_up_vehicles_stay_close_across_steps(two_steps):
     assert abs(peak) < 0.05
 
 
+def test_watching_each_step_drives_and_captures_as_visiting(tmp_path, monkeypatch):
+    """At SUMO's 1 s step the controller watches a vehicle near its next event each step
+    (a subscription) instead of scheduling visits by bounds: the same speed orders at the same
+    steps, so the same crossings, speeds and ride metrics (to rounding: a trace may start a
+    step earlier, ahead of the hump), and the same approach speeds (read from the steps'
+    samples instead of two visits)."""
+    from humpsim.traffic import controller
+
+    path = write_scenario(
+        tmp_path, duration_s=400, vehicles_per_hour=600, mix={"car": 0.8, "truck": 0.2}
+    )
+    with_top_level(path, "step_length_s = 1.0")
+    watched = run_scenario(path, tmp_path / "watched", progress=False, plots=False).crossings
+    monkeypatch.setattr(controller, "_POLL_FROM_STEP_S", math.inf)  # visits only
+    visited = run_scenario(path, tmp_path / "visited", progress=False, plots=False).crossings
+    key = ["vehicle_id", "hump_id"]
+    watched = watched.sort_values(key).reset_index(drop=True)
+    visited = visited.sort_values(key).reset_index(drop=True)
+    assert len(watched) > 100
+    assert watched[key].equals(visited[key])
+    numbers = watched.select_dtypes("number").columns
+    for column in numbers:
+        assert np.allclose(
+            watched[column], visited[column], rtol=1e-9, atol=1e-9, equal_nan=True
+        ), column
+    others = watched.columns.difference(numbers)
+    assert watched[others].equals(visited[others])
+
+
 def test_hump_shorter_than_one_steps_travel_is_crossed_and_evaluated(tmp_path):
     """A 1.0 m hump at a 1 s step: a car covers 4-8 m a step, so no sample needs to fall on
     the hump. Every crossing is still found and evaluated on SUMO's own path: at the held

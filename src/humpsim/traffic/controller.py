@@ -10,7 +10,13 @@ times the vehicle's speed factor, no harder acceleration than its own, in SUMO's
 while a release order's ramp lasts, no faster than the ramp). A point the vehicle must be seen
 short of (the approach point, the leading edge) is visited on the step before the first step
 it could reach it, so that a vehicle that speeds up between visits is never past it, whatever
-the step length. Per (vehicle, hump) pair the events are:
+the step length. At SUMO steps of 0.5 s or more (its default is 1 s) a vehicle whose next
+visit is due within a few steps is watched instead: subscribed to its odometer and speed, and
+visited on the first step one of its events can come, judged from where it is (its
+acceleration bounds the next step's travel) rather than from a bound on when it can get
+there; the steps' samples give the approach speed. The same orders fall on the same steps; a
+coarse step otherwise asks for a visit nearly every step near a hump. Per (vehicle, hump)
+pair the events are:
 
 - the approach point (``approach_m`` ahead of the leading edge): two visits one step apart
   straddle it, and the approach speed is interpolated between them (hump run only);
@@ -76,6 +82,17 @@ _TRACE_LEAD_M = 1.0
 # A vehicle that has braked early (held up by a leader) and is more than this much [m/s]
 # below its envelope when the braking order ends is let go rather than held.
 _BELOW_ENVELOPE_MS = 1.0
+
+# A vehicle whose next visit is due within this many steps is watched instead ("polled"):
+# subscribed to its odometer and speed, and visited on the first step one of its events can
+# come (a few comparisons a step, against a visit's bounds and bookkeeping). Dense humps at a
+# 1 s step otherwise ask for a visit nearly every step near a hump.
+
+_POLL_STEPS = 8
+# ... at SUMO steps of at least this [s] (its default is 1 s). At finer steps the visits'
+# bounds are tight enough that watching each step costs more than it saves (measured on the
+# city at 0.1 s: a fifth more controller time; on Bologna at 1 s, a fifth less).
+_POLL_FROM_STEP_S = 0.5
 
 _FREE, _BRAKE, _HOLD = "free", "brake", "hold"
 _AHEAD, _RECORDING, _RECORDED, _DROPPED = "ahead", "recording", "recorded", "dropped"
@@ -303,6 +320,22 @@ class _Ramp(NamedTuple):
     accel_ms2: float
 
 
+@dataclass(eq=False, slots=True)
+class _Watch:
+    """When a polled vehicle is due for a visit, in odometer readings [m] and time [s]: on
+    the first step it is at or past ``at_m``, or ``before_m`` is within one step's reach
+    (the most the next step can cover: an event the vehicle must be seen short of), or
+    ``trace_m`` within two (a trace's start), or ``braking`` (a pair) says brake, or at
+    ``at_s``. Meanwhile the steps themselves give ``approach``'s (a pair) approach speed."""
+
+    at_m: float = math.inf
+    before_m: float = math.inf
+    trace_m: float = math.inf
+    at_s: float = math.inf
+    braking: _Pair | None = None
+    approach: _Pair | None = None
+
+
 @dataclass(eq=False)
 class _Vehicle:
     driver: _Driver
@@ -315,6 +348,73 @@ class _Vehicle:
     top_speed_ms: float = 0.0
     due_s: float = -math.inf  # the time of its one valid entry in the visit queue
     ramp: _Ramp | None = None  # the release order's, while it lasts
+    watch: _Watch | None = None  # while polled: when to visit it
+
+
+class _Bounds:
+    """The soonest [s from now] a vehicle, read on a visit at ``now_s`` [s] (odometer [m],
+    speed [m/s]), can get somewhere, driving no faster than ``top_ms`` [m/s] and
+    accelerating at no more than ``accel_ms2`` [m/s^2] in SUMO steps of ``step_s`` [s]; while
+    a release order's ``ramp`` lasts, also no faster than the ramp (from the ramp's speed now,
+    at its rate: the tighter bound for a vehicle on the ramp; one held up below it is bounded
+    tighter by its own speed). Each point asked about is noted in ``watch`` too."""
+
+    __slots__ = (
+        "_general",
+        "_on_ramp",
+        "_ramp_left_s",
+        "_braking",
+        "_odometer",
+        "_reach",
+        "_step",
+        "_watch",
+    )
+
+    def __init__(self, odometer_m, speed_ms, top_ms, accel_ms2, step_s, now_s, ramp, watch):
+        self._general = arrival_bound(speed_ms, top_ms, accel_ms2, step_s)
+        self._braking = [(speed_ms, top_ms, accel_ms2)]
+        self._on_ramp = None
+        if ramp is not None:
+            self._ramp_left_s = ramp.end_s - now_s
+            ramp_speed = max(speed_ms, ramp.speed_ms - ramp.accel_ms2 * self._ramp_left_s)
+            self._on_ramp = arrival_bound(ramp_speed, ramp.speed_ms, ramp.accel_ms2, step_s)
+            self._braking.append((ramp_speed, ramp.speed_ms, ramp.accel_ms2))
+        self._odometer, self._step, self._watch = odometer_m, step_s, watch
+        self._reach = (speed_ms + accel_ms2 * step_s) * step_s  # the next step's most [m]
+
+    def _tighter(self, general_s, on_ramp_s):  # the later of two, the ramp's while it lasts
+        return max(general_s, on_ramp_s) if on_ramp_s <= self._ramp_left_s else general_s
+
+    def earliest(self, distance_m):
+        """At a distance [m] ahead (:func:`arrival_bound`)."""
+        general_s = self._general(distance_m)
+        if self._on_ramp is None:
+            return general_s
+        return self._tighter(general_s, self._on_ramp(distance_m))
+
+    def earliest_braking(self, distance_m, target_ms, decel_ms2):
+        """At the braking point for a hump ``distance_m`` ahead (:func:`earliest_braking_s`)."""
+        times = [
+            earliest_braking_s(distance_m, v, target_ms, top, a, decel_ms2, self._step)
+            for v, top, a in self._braking
+        ]
+        return times[0] if len(times) == 1 else self._tighter(*times)
+
+    def within(self, distance_m, reaches, lead_m=0.0, watched=True):
+        """When to visit for a point ``distance_m`` ahead that the vehicle must be seen less
+        than a zone short of, the zone ``reaches`` (1 or 2) times one step's reach plus
+        ``lead_m``: the first step it can be in the zone, or the step before the first it
+        can reach the point, whichever is sooner (one that speeds up may cross a short zone
+        in one step). ``watched``: noted in the watch."""
+        zone_m = reaches * self._reach + lead_m
+        if watched:  # a polled vehicle's own reach, each step: the zone exactly
+            point_m = self._odometer + distance_m - lead_m
+            watch = self._watch
+            if reaches == 1:
+                watch.before_m = min(watch.before_m, point_m)
+            else:
+                watch.trace_m = min(watch.trace_m, point_m)
+        return min(self.earliest(distance_m - zone_m), self.earliest(distance_m) - self._step)
 
 
 class HumpController:
@@ -380,6 +480,7 @@ class HumpController:
         for hump in humps:
             self._humps_on_edge.setdefault(hump.edge_id, []).append(hump)
         self._lane_speed = {h.id: net.getLane(h.lane_id).getSpeed() for h in humps}
+        self._design = {h.id: h.design for h in humps}  # a property, worked out each time
         # The lane indices each humped edge's humps span: its carriageway.
         self._spanned = {
             edge_id: frozenset(lane.getIndex() for lane in carriageway_lanes(net.getEdge(edge_id)))
@@ -402,6 +503,8 @@ class HumpController:
         # for a trace not yet anchored, their lane and lane position): one call per step gives
         # every sample (cheaper than a visit per vehicle and step).
         self._recording: dict[str, bool] = {}  # vehicle -> subscribed with its lane too
+        self._polled: set[str] = set()  # vehicles watched (_Watch), subscribed like those
+        self._poll_steps = _POLL_STEPS if self._step_s >= _POLL_FROM_STEP_S else 0
         constants = sumo.constants
         self._sampled = (constants.VAR_DISTANCE, constants.VAR_SPEED)
         self._lane_vars = (constants.VAR_LANE_ID, constants.VAR_LANEPOSITION)
@@ -424,7 +527,7 @@ class HumpController:
             self._arrived(vehicle_id)
         for vehicle_id in sumo.simulation.getDepartedIDList():
             self._plan(vehicle_id, now, None)
-        if self._recording:
+        if self._recording or self._polled:
             self._sample(now)
         visits = self._visits
         due = now + 1e-6
@@ -436,13 +539,34 @@ class HumpController:
                 self._visit(vehicle_id, vehicle, now)
 
     def _sample(self, now):
-        """This step's sample of every trace being recorded; a vehicle whose traces are all
-        complete is unsubscribed and visited now."""
+        """This step's sample of every trace being recorded, and a visit now for each
+        polled vehicle that is due and each vehicle whose traces are all complete (no longer
+        sampled) or dropped."""
         distance_id, speed_id = self._sampled
         lane_id, lane_pos_id = self._lane_vars
+        step = self._step_s
         for vehicle_id, values in self.sumo.vehicle.getAllSubscriptionResults().items():
-            vehicle = self._vehicles[vehicle_id]  # subscribed only while it records
+            vehicle = self._vehicles[vehicle_id]  # subscribed only while it records or is polled
             odometer, speed = values[distance_id], values[speed_id]
+            watch = vehicle.watch
+            if watch is not None:
+                reach = (speed + vehicle.driver.max_accel_ms2 * step) * step
+                if (
+                    odometer >= watch.at_m
+                    or odometer + reach >= watch.before_m
+                    or odometer + 2 * reach >= watch.trace_m
+                    or now + 1e-6 >= watch.at_s
+                    or (watch.braking is not None and self._may_brake(vehicle, odometer, speed))
+                ):
+                    vehicle.watch, vehicle.due_s = None, now  # still subscribed: visit decides
+                    heapq.heappush(self._visits, (now, vehicle_id))
+                elif watch.approach is not None:
+                    pair = watch.approach
+                    self._approach_sample(pair, odometer - pair.entry_m, speed)
+                    if pair.approach_done:
+                        watch.approach = None
+            if vehicle_id not in self._recording:
+                continue
             recording = dropped = False
             for pair in vehicle.pairs:
                 if pair.state != _RECORDING:
@@ -458,9 +582,30 @@ class HumpController:
                 vehicle.pairs = [p for p in vehicle.pairs if p.state != _DROPPED]
             if not recording:
                 self._stop_sampling(vehicle_id)
-            if dropped or not recording:
-                vehicle.due_s = now
+                watch = vehicle.watch
+                held = vehicle.mode_pair
+                if not dropped and watch is not None and held is not None:
+                    if held.state == _RECORDED:  # released once its rear has cleared the hump
+                        watch.at_m = min(watch.at_m, held.entry_m + self._rear_clear_m(held))
+                    if odometer < watch.at_m:
+                        continue  # polled: the watch has its events
+            if (dropped or not recording) and vehicle.due_s != now:
+                vehicle.watch, vehicle.due_s = None, now
                 heapq.heappush(self._visits, (now, vehicle_id))
+
+    def _may_brake(self, vehicle, odometer, speed):
+        """Whether the braking condition of :meth:`_control` may hold now for the hump the
+        polled vehicle is watched for (its leading edge taken the most it may be closer, if
+        not yet exact)."""
+        pair = vehicle.watch.braking
+        step = self._step_s
+        to_go = pair.entry_m - odometer - (0.0 if pair.anchored else pair.drift_m)
+        target = pair.target_ms
+        return to_go <= (speed + vehicle.driver.max_accel_ms2 * step) * step or (
+            speed > target
+            and to_go - speed * step <= (speed**2 - target**2) / (2 * pair.decel_ms2)
+            and to_go <= self.radius_m
+        )
 
     def _anchor_trace(self, pair, lane, lane_pos_m, odometer):
         """A trace started before its hump's edge: on the edge, anchor it on the lane
@@ -483,8 +628,10 @@ class HumpController:
             self.counts.seen_too_late += 1
 
     def _stop_sampling(self, vehicle_id):
+        """No more trace samples of the vehicle: unsubscribed unless polled."""
         self._recording.pop(vehicle_id, None)
-        self.sumo.vehicle.unsubscribe(vehicle_id)
+        if vehicle_id not in self._polled:
+            self.sumo.vehicle.unsubscribe(vehicle_id)
 
     def finish(self):
         """Count the pairs not yet past their hump's trailing edge at the end (excluded)."""
@@ -646,7 +793,7 @@ class HumpController:
         """The driver's crossing speed [m/s]; the desired speed in the baseline."""
         if not self.control:
             return desired
-        key = (hump.design, driver.ride_class)  # humps of one design: one crossing speed
+        key = (self._design[hump.id], driver.ride_class)  # one design: one crossing speed
         if key not in driver.crossing_speed_ms:
             # Non-compliant drivers are in the draw already: a much higher tolerance.
             driver.crossing_speed_ms[key] = (
@@ -669,47 +816,15 @@ class HumpController:
         speed = getters.getSpeed(vehicle_id)
         driver = vehicle.driver
         step = self._step_s
-        accel, top = driver.max_accel_ms2, vehicle.top_speed_ms
+        accel = driver.max_accel_ms2
         reach = (speed + accel * step) * step  # the most the next step can cover [m]
         trigger = 2 * reach + _TRACE_LEAD_M  # a trace starts within this of the leading edge
-        # While a release order ramps the speed up, the vehicle is no faster than the ramp
-        # (from the ramp's speed now, at its rate) until it ends: a second bound, the tighter
-        # for a vehicle on the ramp; one held up below it is bounded tighter by its own speed.
         ramp = vehicle.ramp
         if ramp is not None and now + 1e-6 >= ramp.end_s:
             ramp = vehicle.ramp = None
-        if ramp is not None:
-            ramp_left_s = ramp.end_s - now
-            ramp_speed = max(speed, ramp.speed_ms - ramp.accel_ms2 * ramp_left_s)
-
-        def tighter(general_s, on_ramp_s):  # the later of two bounds, the ramp's while it lasts
-            return max(general_s, on_ramp_s) if on_ramp_s <= ramp_left_s else general_s
-
-        def on_ramp_too(general, on_ramp):  # a bound that is also the ramp's
-            return lambda distance_m: tighter(general(distance_m), on_ramp(distance_m))
-
-        # The time [s] from now the vehicle can be at a distance [m] ahead at the soonest.
-        earliest = arrival_bound(speed, top, accel, step)
-        if ramp is not None:
-            earliest = on_ramp_too(
-                earliest, arrival_bound(ramp_speed, ramp.speed_ms, ramp.accel_ms2, step)
-            )
-
-        def earliest_braking(distance_m, target_ms, decel_ms2):  # of earliest_braking_s
-            general = earliest_braking_s(distance_m, speed, target_ms, top, accel, decel_ms2, step)
-            if ramp is None:
-                return general
-            on_ramp = earliest_braking_s(
-                distance_m, ramp_speed, target_ms, ramp.speed_ms, ramp.accel_ms2, decel_ms2, step
-            )
-            return tighter(general, on_ramp)
-
-        def within(distance_m, zone_m):
-            """When [s from now] to visit for a point ``distance_m`` ahead that the vehicle must
-            be seen less than ``zone_m`` short of: the first step it can be in the zone, or the
-            step before the first it can reach the point, whichever is sooner (one that
-            speeds up may cross a short zone in one step)."""
-            return min(earliest(distance_m - zone_m), earliest(distance_m) - step)
+        # The same events as conditions on where the vehicle is, should it be polled.
+        watch = _Watch()
+        bounds = _Bounds(odometer, speed, vehicle.top_speed_ms, accel, step, now, ramp, watch)
 
         # No event of a pair comes before its approach point or its trace's start, whichever
         # is further upstream: pairs beyond the next visit's horizon are left alone (they are
@@ -735,26 +850,38 @@ class HumpController:
                         gone.append(pair)
                         continue
                     margin = 0.0 if pair.anchored else pair.drift_m
-                if earliest(to_go - lead_m - margin) - step > next_visit - now:
+                if bounds.earliest(to_go - lead_m - margin) - step > next_visit - now:
+                    entry_m = odometer + to_go - margin  # its first events, for the watch
+                    watch.before_m = min(watch.before_m, entry_m - self.approach_m)
+                    watch.trace_m = min(watch.trace_m, entry_m - _TRACE_LEAD_M)
                     break
                 if not pair.approach_done:
-                    next_visit = min(
-                        next_visit,
-                        self._approach(pair, now, -to_go, speed, reach, within),
+                    # The first pair's approach is read by the steps while polled.
+                    watched = watch.approach is not None
+                    if not watched:
+                        watch.approach = pair
+                    approach_visit = self._approach(
+                        pair, now, -to_go, speed, reach, bounds, watched
                     )
+                    if pair.approach_done and watch.approach is pair:
+                        watch.approach = None
+                    next_visit = min(next_visit, approach_visit)
                 if to_go > trigger:
-                    next_visit = min(next_visit, now + within(to_go - margin, trigger))
+                    next_visit = min(
+                        next_visit, now + bounds.within(to_go - margin, 2, _TRACE_LEAD_M)
+                    )
                 elif not self._start_trace(vehicle_id, pair, now, to_go, speed):
                     gone.append(pair)
                     continue
             if pair.state == _RECORDED:
                 # Kept only while the driver holds its crossing speed for it.
                 x = odometer - pair.entry_m
-                rear_clear = pair.hump.profile.length_m + driver.length_m - x
+                rear_clear = self._rear_clear_m(pair) - x
                 if rear_clear <= 0 or vehicle.mode_pair is not pair:
                     gone.append(pair)
                 else:
                     next_visit = min(next_visit, now + rear_clear / max(speed, pair.target_ms, 0.5))
+                    watch.at_m = min(watch.at_m, odometer + rear_clear)
         if gone:
             vehicle.pairs = [p for p in vehicle.pairs if p not in gone]
         if measured:  # a reroute can move a hump further along: keep route order
@@ -769,19 +896,42 @@ class HumpController:
                     odometer,
                     speed,
                     reach,
-                    (earliest, within, earliest_braking),
+                    bounds,
+                    watch,
                 ),
             )
             if ramp is not None and vehicle.ramp is not ramp:
                 # A new speed order replaced the ramp this visit's times were bounded by (a
-                # hold above the ramp's speed may accelerate faster): look again next step.
+                # hold above the ramp's speed may accelerate faster): look again next step (a
+                # watch, on where the vehicle is, holds: it bounds by acceleration alone).
                 next_visit = now + step
         if not vehicle.pairs and vehicle.mode == _FREE:
+            self._end_polling(vehicle_id)
             del self._vehicles[vehicle_id]
             return
         vehicle.due_s = max(next_visit, now + step)
+        if vehicle.due_s <= now + self._poll_steps * step + 1e-6:
+            # Due soon: watched each step, visited when an event can come.
+            vehicle.watch, vehicle.due_s = watch, math.inf
+            if vehicle_id not in self._polled:
+                self._polled.add(vehicle_id)
+                if vehicle_id not in self._recording:  # else subscribed already
+                    self.sumo.vehicle.subscribe(vehicle_id, self._sampled)
+            return
+        self._end_polling(vehicle_id)
         if vehicle.due_s < math.inf:  # else woken by _sample or _control's own events
             heapq.heappush(self._visits, (vehicle.due_s, vehicle_id))
+
+    def _end_polling(self, vehicle_id):
+        if vehicle_id in self._polled:
+            self._polled.discard(vehicle_id)
+            if vehicle_id not in self._recording:
+                self.sumo.vehicle.unsubscribe(vehicle_id)
+
+    def _rear_clear_m(self, pair):
+        """How far past the leading edge [m] the vehicle's front is when its rear has cleared
+        the pair's hump (SUMO's vehicle length)."""
+        return pair.hump.profile.length_m + pair.trace.length_m
 
     def _measure(self, vehicle_id, vehicle, pair, odometer, expected_m):
         """The distance [m] to the pair's leading edge now, along the route; the estimates of
@@ -805,26 +955,32 @@ class HumpController:
         pair.anchored = distance <= hump.pos_m  # on the hump's edge: lane positions, exact
         return distance
 
-    def _approach(self, pair, now, x, speed, reach, within):
+    def _approach(self, pair, now, x, speed, reach, bounds, watched):
         """Read the approach speed where the vehicle passes ``approach_m`` ahead of the hump:
-        interpolated between the visits one step before and after (``reach``, ``within``:
-        :meth:`_visit`). Returns the next visit."""
+        interpolated between the steps before and after, from the visits then (``reach``,
+        ``bounds``: :meth:`_visit`) or, while polled, the steps' samples
+        (:meth:`_approach_sample`; ``watched``: the watch notes the point). Returns the next
+        visit."""
         if not self.control:  # the baseline's approach speed is not used
             pair.approach_done = True
             return math.inf
         to_go = -self.approach_m - x
-        if to_go <= 0:
-            if pair.before_approach is not None:
-                x0, v0 = pair.before_approach
-                pair.trace.approach_speed_ms = v0 + (speed - v0) * (-self.approach_m - x0) / (
-                    x - x0
-                )
-            pair.approach_done = True  # first seen closer: NaN
-            return math.inf
         if to_go <= reach:
+            self._approach_sample(pair, x, speed)
+            return math.inf if pair.approach_done else now + self._step_s
+        return now + bounds.within(to_go, 1, watched=watched)
+
+    def _approach_sample(self, pair, x, speed):
+        """One step's position ``x`` [m] from the leading edge and speed [m/s] for the pair's
+        approach speed: kept while short of the approach point, interpolated with the last
+        one kept once past it (NaN if first seen past it)."""
+        if x < -self.approach_m:
             pair.before_approach = (x, speed)
-            return now + self._step_s
-        return now + within(to_go, reach)
+            return
+        if pair.before_approach is not None:
+            x0, v0 = pair.before_approach
+            pair.trace.approach_speed_ms = v0 + (speed - v0) * (-self.approach_m - x0) / (x - x0)
+        pair.approach_done = True
 
     def _start_trace(self, vehicle_id, pair, now, to_go, speed):
         """Take the trace's first sample, ``to_go`` [m] (just measured) short of the leading
@@ -875,17 +1031,17 @@ class HumpController:
 
     # -- control -------------------------------------------------------------------------
 
-    def _control(self, vehicle_id, vehicle, now, odometer, speed, reach, bounds):
-        """The driver's speed orders for the hump it is dealing with (``reach`` and the
-        ``bounds`` earliest, within and earliest_braking: :meth:`_visit`). Returns the next
-        visit the control needs."""
-        earliest, within, earliest_braking = bounds
+    def _control(self, vehicle_id, vehicle, now, odometer, speed, reach, bounds, watch):
+        """The driver's speed orders for the hump it is dealing with (``reach`` and
+        ``bounds``, the visit's :class:`_Bounds`: :meth:`_visit`). Returns the next visit the
+        control needs, and notes it in ``watch``."""
         step = self._step_s
         pair = vehicle.mode_pair
         if vehicle.mode == _BRAKE and pair not in vehicle.pairs:
             self._release(vehicle_id, vehicle, pair, speed, now)  # past it before braking ended
         elif vehicle.mode == _BRAKE:
             if now + 1e-6 < vehicle.brake_until_s:
+                watch.at_s = min(watch.at_s, vehicle.brake_until_s)
                 return vehicle.brake_until_s
             x = odometer - pair.entry_m
             envelope = math.sqrt(pair.target_ms**2 + 2 * pair.decel_ms2 * max(-x, 0.0))
@@ -924,12 +1080,14 @@ class HumpController:
             self.sumo.vehicle.slowDown(vehicle_id, target, duration)
             vehicle.mode, vehicle.mode_pair, vehicle.ramp = _BRAKE, ahead, None
             vehicle.brake_until_s = now + duration
+            watch.at_s = min(watch.at_s, vehicle.brake_until_s)
             return vehicle.brake_until_s
         # Not yet: the earliest time the vehicle can reach its braking point within the
         # drivers' sight, so that braking starts at the first step its condition holds.
-        at_braking_point = earliest_braking(to_go, target, decel)
-        braking = max(at_braking_point, earliest(to_go - self.radius_m))
-        return now + min(braking, within(to_go, reach))
+        at_braking_point = bounds.earliest_braking(to_go, target, decel)
+        braking = max(at_braking_point, bounds.earliest(to_go - self.radius_m))
+        watch.braking = ahead
+        return now + min(braking, bounds.within(to_go, 1))
 
     def _release(self, vehicle_id, vehicle, pair, speed, now):
         """Hand the vehicle back: re-accelerate at the driver's rate to its desired speed
@@ -950,6 +1108,7 @@ class HumpController:
         if vehicle is None:
             return
         self.counts.teleported += sum(p.state == _RECORDING for p in vehicle.pairs)
+        self._end_polling(vehicle_id)
         if vehicle_id in self._recording:
             self._stop_sampling(vehicle_id)
         self._teleporting[vehicle_id] = [p for p in vehicle.pairs if p.state == _AHEAD]
@@ -964,3 +1123,4 @@ class HumpController:
         self.counts.teleported += len(self._teleporting.pop(vehicle_id, ()))
         self._held.discard(vehicle_id)
         self._recording.pop(vehicle_id, None)  # SUMO has dropped its subscription
+        self._polled.discard(vehicle_id)
