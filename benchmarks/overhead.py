@@ -368,13 +368,13 @@ def run_worker(args):
     import traci  # noqa: F401
 
     from humpsim.traffic.run import evaluate_crossings
-    from humpsim.traffic.simulate import run_simulation
+    from humpsim.traffic.simulate import Simulation, run_simulation
 
     load_compiled_code()
     setup_start = time.perf_counter()
     scenario = scenario_files.load_scenario(args.scenario_file)
-    net = hump_files.load_net(scenario.net)
-    humps = scenario_files.read_scenario_humps(scenario, net)
+    inputs = scenario_files.read_run_inputs(scenario)
+    humps = inputs.humps
     setup_s = time.perf_counter() - setup_start
     out_dir = Path(args.out_dir)
     args.routes = Path(args.routes) if args.routes else None  # None: no generated demand
@@ -390,15 +390,9 @@ def run_worker(args):
         profiler.enable()
     start, start_cpu = time.perf_counter(), _cpu_s()
     record = run_simulation(
-        scenario,
-        humps,
-        net,
-        args.routes,
-        out_dir,
-        "humps.",
-        True,
-        use_traci=use_traci,
-        last_departure_s=_last_departure_s(scenario),
+        inputs,
+        Simulation("humps.", humps, True, args.routes, out_dir),
+        scenario_files.RunOptions(use_traci=use_traci),
     )
     sim_s, sim_cpu_s = time.perf_counter() - start, _cpu_s() - start_cpu
     crossings = evaluate_crossings(record.traces, humps, scenario)

@@ -26,10 +26,9 @@ from pathlib import Path
 import sumo  # noqa: F401  sets SUMO_HOME before sumolib/libsumo are imported
 
 from humpsim import profiles, ride
-from humpsim.traffic import humps as hump_files
 from humpsim.traffic import run
 from humpsim.traffic import scenario as scenario_files
-from humpsim.traffic.simulate import run_simulation
+from humpsim.traffic.simulate import Simulation, run_simulation
 
 ROOT = Path(__file__).resolve().parents[1]
 SCENARIOS = {
@@ -73,14 +72,10 @@ class Timers:
 def hump_run(path, work):
     """The traces of one hump run of the scenario at ``path``, its humps and scenario."""
     scenario = scenario_files.load_scenario(path)
-    net = hump_files.load_net(scenario.net)
-    humps = scenario_files.read_scenario_humps(scenario, net)
+    inputs = scenario_files.read_run_inputs(scenario)
     routes = scenario_files.write_demand(scenario, work / "demand.rou.xml")
-    last = None if scenario.end_s is not None else scenario_files.last_departure_s(scenario)
-    record = run_simulation(
-        scenario, humps, net, routes, work, "humps.", True, last_departure_s=last
-    )
-    return record, humps, scenario
+    record = run_simulation(inputs, Simulation("humps.", inputs.humps, True, routes, work))
+    return record, inputs.humps, scenario
 
 
 def main():

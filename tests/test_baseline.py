@@ -23,7 +23,7 @@ def simulations(monkeypatch):
     real = run_module.run_simulation
 
     def counting(*args, **kwargs):
-        counted["humps" if args[6] else "baseline"] += 1  # control: the 7th argument
+        counted["humps" if args[1].control else "baseline"] += 1  # the Simulation
         return real(*args, **kwargs)
 
     monkeypatch.setattr(run_module, "run_simulation", counting)

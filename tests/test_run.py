@@ -599,14 +599,15 @@ def test_traces_have_every_step_over_the_hump_and_match_sumo_fcd(tmp_path):
     reads the next step (TraCI runs before the move: SUMO's docs, Simulation_Loop): sample
     time t is FCD time t - step."""
     from humpsim.traffic import scenario as scenario_files
-    from humpsim.traffic.simulate import run_simulation
+    from humpsim.traffic.simulate import Simulation, run_simulation
 
     scenario = scenario_files.load_scenario(write_scenario(tmp_path, duration_s=200))
     net = hump_files.load_net(scenario.net)
     humps = {h.id: h for h in scenario_files.read_scenario_humps(scenario, net)}
     routes = scenario_files.write_demand(scenario, tmp_path / "demand.rou.xml")
     record = run_simulation(
-        scenario, list(humps.values()), net, routes, tmp_path, "t.", control=True
+        scenario_files.RunInputs(scenario, net, list(humps.values())),
+        Simulation("t.", list(humps.values()), True, routes, tmp_path),
     )
     assert len(record.traces) > 50
     step_s = scenario.step_length_s

@@ -16,7 +16,7 @@ from humpsim.traffic import humps as hump_files
 from humpsim.traffic import scenario as scenario_files
 from humpsim.traffic.controller import braking_steps
 from humpsim.traffic.run import run_scenario
-from humpsim.traffic.simulate import run_simulation
+from humpsim.traffic.simulate import Simulation, run_simulation
 from humpsim.vehicles import get_vehicle
 from test_run import CORRIDOR, EASTBOUND, write_scenario
 
@@ -318,7 +318,8 @@ def test_hump_shorter_than_one_steps_travel_is_crossed_and_evaluated(tmp_path):
     net = hump_files.load_net(scenario.net)
     humps = scenario_files.read_scenario_humps(scenario, net)
     routes = scenario_files.write_demand(scenario, tmp_path / "demand.rou.xml")
-    record = run_simulation(scenario, humps, net, routes, tmp_path, "t.", control=True)
+    inputs = scenario_files.RunInputs(scenario, net, humps)
+    record = run_simulation(inputs, Simulation("t.", humps, True, routes, tmp_path))
     on_hump = [sum(0 < x < 1.0 for x in t.position_m) for t in record.traces]
     assert len(record.traces) > 20 and min(on_hump) == 0  # some with no sample on it
     result = run_scenario(path, tmp_path / "out", progress=False, plots=False)

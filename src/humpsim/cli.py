@@ -554,7 +554,7 @@ def cmd_check(args: argparse.Namespace) -> None:
     import pandas as pd
 
     from .traffic import humps
-    from .traffic.checks import utf8_file
+    from .traffic.scenario import utf8_file
 
     rows = humps.check_command(args.net, [utf8_file(path) for path in args.humps])
     if args.json:

@@ -14,14 +14,12 @@ import re
 import xml.etree.ElementTree as ET
 from collections.abc import Iterable
 from pathlib import Path
-from typing import TYPE_CHECKING, TypeVar
+from typing import TYPE_CHECKING
 
 from .scenario import OPEN_END_CAP_S, Scenario, ScenarioError
 
 if TYPE_CHECKING:  # annotations only: sumolib is imported after `import sumo` (simulate)
     import sumolib
-
-_PathT = TypeVar("_PathT", str, Path)
 
 SEED_LIMIT = 2**31
 """SUMO parses ``--seed`` as a signed 32-bit integer: seeds are 0 .. 2**31 - 1."""
@@ -155,16 +153,6 @@ def check_before_sumo(scenario: Scenario, net: sumolib.net.Net, own_options: Ite
                     f"{generated[vehicle_ids]} does: give each flow its own id",
                 )
             generated[vehicle_ids] = where
-
-
-def utf8_file(path: _PathT) -> _PathT:
-    """``path``, once its contents are known to be UTF-8 text (the encoding of the hump
-    files read here), else a ValueError naming the file and the first bad byte."""
-    try:
-        Path(path).read_bytes().decode("utf-8")
-    except UnicodeDecodeError as error:
-        raise ValueError(f"{path}: not UTF-8 text ({error.reason} at byte {error.start})") from None
-    return path
 
 
 def option_name(option: str) -> str | None:

@@ -25,9 +25,11 @@ from . import baseline as baselines
 from . import humps as hump_files
 from . import logit_routes, network_outputs, routing
 from . import scenario as scenario_files
-from .checks import check_before_sumo, utf8_file
+from .checks import check_before_sumo
 from .controller import CrossingTrace
+from .scenario import RunInputs, RunOptions
 from .simulate import (
+    Simulation,
     SimulationRecord,
     own_option_names,
     pasteable_command,
@@ -53,20 +55,6 @@ class RunResult:
     metadata: dict
 
 
-@dataclass(frozen=True)
-class RunOptions:
-    """How a run is made, beyond its scenario: the keywords of :func:`run_scenario`, passed
-    down its stages as one object."""
-
-    progress: bool = True
-    use_traci: bool = False
-    overwrite: bool = False
-    plots: bool = True
-    vehicle_model: str | None = None
-    baseline_cache: Path | None = None
-    baseline_humps: list | None = None
-
-
 def run_scenario(
     scenario: str | Path | scenario_files.Scenario,
     out_dir: str | Path,
@@ -86,7 +74,11 @@ def run_scenario(
     ``baseline_cache``: a directory where no-hump baselines are kept and looked up by content
     (:mod:`.baseline`; default None: none kept). ``baseline_humps``: the humps whose
     locations the baseline records (default the run's own): a study gives every run of one
-    traffic the union of their placements, so they share one baseline."""
+    traffic the union of their placements, so they share one baseline.
+
+    The run's stages, in order: its inputs read and checked (:func:`check_inputs`), the two
+    simulations (:func:`simulate_both`), the ride evaluation of every crossing
+    (:func:`evaluate`), and its tables and files (:func:`write_tables_and_files`)."""
     options = RunOptions(
         progress,
         use_traci,
@@ -96,80 +88,91 @@ def run_scenario(
         None if baseline_cache is None else Path(baseline_cache),
         baseline_humps,
     )
-    if not isinstance(scenario, scenario_files.Scenario):
-        scenario = scenario_files.load_scenario(scenario)
     out_dir = Path(out_dir)
-    check_result_dir(out_dir, options.overwrite)
-    net = hump_files.load_net(scenario.net)
-    for path in scenario.humps_files:
-        utf8_file(path)
-    humps = scenario_files.read_scenario_humps(scenario, net)
-    if scenario.corridor_edges:
-        try:
-            hump_files.chain_starts_m(net, scenario.corridor_edges)
-        except ValueError as error:
-            raise scenario_files.ScenarioError(
-                f"{scenario.path}: corridor.edges: {error}"
-            ) from None
-    check_before_sumo(scenario, net, own_option_names(scenario))
-    # Without an end the run lasts until its demand is done: the bar counts to the last departure.
-    last_departure = (
-        None if scenario.end_s is not None else scenario_files.last_departure_s(scenario)
-    )
+    inputs = check_inputs(scenario, out_dir, options)
     with new_result_dir(out_dir) as work:
         # The bar is closed before any error is printed, so the message stands on its own line.
-        total = 2 * _span_s(scenario, last_departure)
-        with _progress_bar(options.progress, total=total) as bar:
-            result = _simulate_and_evaluate(
-                scenario, net, humps, work, out_dir, bar, options, last_departure
-            )
+        with _progress_bar(options.progress, total=2 * _span_s(inputs)) as bar:
+            simulations = simulate_both(inputs, work / "sumo", options, bar)
+            bar.set_description(f"{inputs.scenario.name}: ride evaluation")
+            evaluation = evaluate(inputs, simulations, options)
+            result = write_tables_and_files(inputs, simulations, evaluation, work, out_dir, options)
     result.out_dir = out_dir
     return result
 
 
-def _span_s(scenario, last_departure):
+def check_inputs(
+    scenario: str | Path | scenario_files.Scenario, out_dir: Path, options: RunOptions
+) -> RunInputs:
+    """The first stage of a run: the scenario (read if a file), the result directory (new, or
+    ``options.overwrite``), the network, humps and corridor (:func:`.scenario.read_run_inputs`)
+    and what SUMO would refuse (:func:`.checks.check_before_sumo`), each checked with one clear
+    message, before anything is written."""
+    if not isinstance(scenario, scenario_files.Scenario):
+        scenario = scenario_files.load_scenario(scenario)
+    check_result_dir(out_dir, options.overwrite)
+    inputs = scenario_files.read_run_inputs(scenario)
+    check_before_sumo(scenario, inputs.net, own_option_names(scenario))
+    return inputs
+
+
+def _span_s(inputs):
     """Simulated time [s] a run's progress counts: to its end, else to its last departure."""
+    scenario, last_departure = inputs.scenario, inputs.last_departure_s
     return (scenario.end_s if last_departure is None else last_departure) - scenario.begin_s
 
 
-def _simulate_and_evaluate(scenario, net, humps, work, final_dir, bar, options, last_departure):
-    vehicle_model, baseline_cache = options.vehicle_model, options.baseline_cache
-    baseline_humps = options.baseline_humps
-    sumo_dir = work / "sumo"
+@dataclass
+class Simulations:
+    """The second stage's results (:func:`simulate_both`): each run's record (``records``:
+    "baseline" and "humps"; the baseline's cut to the run's own humps,
+    :func:`.baseline.for_humps`), the demand file written (``routes``, None without generated
+    flows), the logit route choice (``logit``, :func:`.logit_routes.route_demand`; None
+    without), the baseline's cache key, the locations it records and whether it came from the
+    cache (``cached``), and the folder of SUMO's files (``sumo_dir``)."""
+
+    records: dict[str, SimulationRecord]
+    routes: Path | None
+    logit: dict | None
+    key: str
+    points: list
+    cached: bool
+    sumo_dir: Path
+
+
+def simulate_both(inputs: RunInputs, sumo_dir: Path, options: RunOptions, bar) -> Simulations:
+    """The second stage of a run: the demand written into ``sumo_dir`` (and routed, with
+    ``[routing] choice = "logit"``), the no-hump baseline (from ``options.baseline_cache`` if
+    it holds it) and the hump run, counted on the progress ``bar``."""
+    scenario, net, humps = inputs.scenario, inputs.net, inputs.humps
+    baseline_cache = options.baseline_cache
     sumo_dir.mkdir()
     routes = scenario_files.write_demand(scenario, sumo_dir / "demand.rou.xml")
     # [routing] choice = "logit": each run drives its own routed demand (logit_routes)
     logit = logit_routes.route_demand(scenario, net, humps, sumo_dir)
     routes_of = {"baseline": routes, "humps": routes} if logit is None else logit["routes"]
-    points = baselines.capture_points(humps if baseline_humps is None else baseline_humps)
-    key = baselines.baseline_key(scenario, routes_of["baseline"], points, vehicle_model)
-    span_s = _span_s(scenario, last_departure)
+    points = baselines.capture_points(
+        humps if options.baseline_humps is None else options.baseline_humps
+    )
+    key = baselines.baseline_key(scenario, routes_of["baseline"], points, options.vehicle_model)
+    span_s = _span_s(inputs)
+    last_departure = inputs.last_departure_s
     until = "" if last_departure is None else f" (until done; last departure {last_departure:g} s)"
     # Both runs measure noise on the streets of every hump the baseline watches (the key
     # holds those places): one baseline serves all of a study's placements.
     noise_edges = network_outputs.noise_edges(net, points) if scenario.noise_output else []
 
-    def simulate(label, watched, control, simulated=scenario):
+    def simulate(label, watched, control, simulated=None):
         bar.set_description(f"{scenario.name}: {label}{until}")
         start = bar.n
 
         def report(sim_time):
             bar.update(start + min(sim_time, span_s) - bar.n)
 
-        record = run_simulation(
-            simulated,
-            watched,
-            net,
-            routes_of[label],
-            sumo_dir,
-            f"{label}.",
-            control,
-            progress=report,
-            use_traci=options.use_traci,
-            vehicle_model=vehicle_model,
-            last_departure_s=last_departure,
-            noise_edges=noise_edges,
+        simulation = Simulation(
+            f"{label}.", watched, control, routes_of[label], sumo_dir, noise_edges, simulated
         )
+        record = run_simulation(inputs, simulation, options, progress=report)
         bar.update(start + span_s - bar.n)
         return record
 
@@ -190,14 +193,36 @@ def _simulate_and_evaluate(scenario, net, humps, work, final_dir, bar, options, 
             "humps", humps, True, routing.with_hump_costs(scenario, net, humps, sumo_dir)
         ),
     }
-    bar.set_description(f"{scenario.name}: ride evaluation")
-    evaluation_start_s = process_cpu_s()
+    return Simulations(records, routes, logit, key, points, cached, sumo_dir)
+
+
+@dataclass
+class Evaluation:
+    """The third stage's results (:func:`evaluate`): one row per crossing of the hump run
+    (:func:`evaluate_crossings`) with the baseline's speed at each, and the process's CPU
+    time [s] when the ride evaluation began and what it took (``run.json`` ``cpu_s``)."""
+
+    crossings: pd.DataFrame
+    start_cpu_s: float
+    cpu_s: float
+
+
+def evaluate(inputs: RunInputs, simulations: Simulations, options: RunOptions) -> Evaluation:
+    """The third stage of a run: every crossing of the hump run evaluated on its ride class's
+    vehicle model, with the same vehicle's crossing speed at that hump in the baseline
+    (``baseline_speed_kmh``, before the rated metrics; empty where it did not cross it)."""
+    records = simulations.records
+    start_cpu_s = process_cpu_s()
     crossings = evaluate_crossings(
-        records["humps"].traces, humps, scenario, vehicle_model, motion=records["humps"].motion
+        records["humps"].traces,
+        inputs.humps,
+        inputs.scenario,
+        options.vehicle_model,
+        motion=records["humps"].motion,
     )
-    evaluation_s = process_cpu_s() - evaluation_start_s
+    cpu_s = process_cpu_s() - start_cpu_s
     baseline = crossing_speeds(
-        records["baseline"].traces, humps, records["baseline"].motion
+        records["baseline"].traces, inputs.humps, records["baseline"].motion
     ).rename(columns={"crossing_speed_mean_kmh": "baseline_speed_kmh"})
     crossings = crossings.merge(
         baseline[["vehicle_id", "hump_id", "baseline_speed_kmh"]],
@@ -209,6 +234,22 @@ def _simulate_and_evaluate(scenario, net, humps, work, final_dir, bar, options, 
         "baseline_speed_kmh",
         crossings.pop("baseline_speed_kmh"),
     )
+    return Evaluation(crossings, start_cpu_s, cpu_s)
+
+
+def write_tables_and_files(
+    inputs: RunInputs,
+    simulations: Simulations,
+    evaluation: Evaluation,
+    work: Path,
+    final_dir: Path,
+    options: RunOptions,
+) -> RunResult:
+    """The last stage of a run: the summaries, corridor and network tables, the crossings,
+    plots (``options.plots``) and ``run.json``, written into ``work`` (the result directory
+    that becomes ``final_dir``)."""
+    scenario, net, humps = inputs.scenario, inputs.net, inputs.humps
+    records, crossings = simulations.records, evaluation.crossings
     # Without a corridor there is no travel time, midway speed or speed profile to give:
     # those columns and files are left out (NO_CORRIDOR says so), not written empty.
     corridor = corridor_tables(scenario, net, humps, records) if scenario.corridor_edges else None
@@ -216,9 +257,9 @@ def _simulate_and_evaluate(scenario, net, humps, work, final_dir, bar, options, 
     by_hump = summarise_humps(crossings, humps, names)
     by_class = summarise(crossings, "ride_class", names)
     by_design = summarise(crossings, "design", names, corridor)
-    network = network_outputs.network_tables(
-        net, humps, {label: record.edge_data for label, record in records.items()}
-    )
+    # Every simulation of a run writes its edge data (run_simulation), a cached baseline's too.
+    edge_data: dict = {label: record.edge_data for label, record in records.items()}
+    network = network_outputs.network_tables(net, humps, edge_data)
     by_design = by_design.merge(network_outputs.design_columns(network), on="design", how="left")
     network_outputs.write_tables(network, work)
     crossings.to_parquet(work / "crossings.parquet", index=False)
@@ -236,27 +277,35 @@ def _simulate_and_evaluate(scenario, net, humps, work, final_dir, bar, options, 
         from .maps import write_network_maps
 
         write_network_maps(work, net, humps, network["edges"], scenario.name)
+    baseline_cache, routes = options.baseline_cache, simulations.routes
     metadata = _metadata(
-        scenario, records, crossings, vehicle_model, final_dir.absolute() / "sumo", routes
+        scenario,
+        records,
+        crossings,
+        options.vehicle_model,
+        final_dir.absolute() / "sumo",
+        routes,
     ) | {
-        "window": _window(scenario, last_departure, records),
+        "window": _window(scenario, inputs.last_departure_s, records),
         "sumo_outputs": {
             label: [p.name for p in record.outputs] for label, record in records.items()
         },
         "baseline": {
-            "key": key,
-            "cached": cached,
+            "key": simulations.key,
+            "cached": simulations.cached,
             "cache": None if baseline_cache is None else str(baseline_cache),
-            "locations": len(points),
+            "locations": len(simulations.points),
         },
         "routing": routing.write_route_choice(
-            work, sumo_dir, scenario, net, humps, network["edges"], logit
+            work, simulations.sumo_dir, scenario, net, humps, network["edges"], simulations.logit
         ),
         "network": network_outputs.summary(network),
         "humps": hump_counts(humps, by_hump),
         "left_out": [] if corridor is not None else [NO_CORRIDOR],
     }
-    metadata["cpu_s"] = _cpu_breakdown(records, cached, evaluation_s, evaluation_start_s)
+    metadata["cpu_s"] = _cpu_breakdown(
+        records, simulations.cached, evaluation.cpu_s, evaluation.start_cpu_s
+    )
     (work / "run.json").write_text(json.dumps(metadata, indent=2, default=str) + "\n")
     return RunResult(crossings, by_hump, by_class, by_design, work, metadata)
 

@@ -16,6 +16,7 @@ import re
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import TypeVar
 from xml.etree.ElementTree import ParseError
 
 import sumolib
@@ -25,6 +26,8 @@ from ..formats import DEFAULT_RIDE_CLASS_BY_VCLASS, DEFAULT_VTYPES, NO_RIDE_CLAS
 from ..vehicles import get_vehicle
 from . import humps as hump_files
 from . import routing
+
+_PathT = TypeVar("_PathT", str, Path)
 
 
 class ScenarioError(ValueError):
@@ -321,6 +324,62 @@ def read_scenario_humps(scenario: Scenario, net: sumolib.net.Net) -> list:
     """The humps of all the scenario's hump files, loaded together
     (:func:`humps.read_hump_files`: ids unique and humps apart across the files)."""
     return hump_files.read_hump_files(scenario.humps_files, net, net_name=scenario.net.name)
+
+
+@dataclass(frozen=True)
+class RunOptions:
+    """How a run is made, beyond its scenario: the keywords of
+    :func:`humpsim.traffic.run.run_scenario`, passed down its stages (and into each simulation,
+    :func:`humpsim.traffic.simulate.run_simulation`) as one object."""
+
+    progress: bool = True
+    use_traci: bool = False
+    overwrite: bool = False
+    plots: bool = True
+    vehicle_model: str | None = None
+    baseline_cache: Path | None = None
+    baseline_humps: list | None = None
+
+
+@dataclass(frozen=True)
+class RunInputs:
+    """What a run reads before SUMO starts, once: the scenario, its network (with internal
+    lanes, :func:`humps.load_net`), its directional humps (:func:`read_scenario_humps`) and,
+    for a scenario without an end, the last departure of its demand [s]
+    (:func:`last_departure_s`; None with an end)."""
+
+    scenario: Scenario
+    net: sumolib.net.Net
+    humps: list
+    last_departure_s: float | None = None
+
+
+def read_run_inputs(scenario: Scenario) -> RunInputs:
+    """The :class:`RunInputs` of ``scenario``: its network, its hump files (UTF-8 text,
+    :func:`utf8_file`) and the chain of its corridor edges in that network, checked with one
+    clear message each (ScenarioError, HumpFileError, ValueError naming the file)."""
+    net = hump_files.load_net(scenario.net)
+    for path in scenario.humps_files:
+        utf8_file(path)
+    humps = read_scenario_humps(scenario, net)
+    if scenario.corridor_edges:
+        try:
+            hump_files.chain_starts_m(net, scenario.corridor_edges)
+        except ValueError as error:
+            raise ScenarioError(f"{scenario.path}: corridor.edges: {error}") from None
+    # Without an end the run lasts until its demand is done (the progress counts to it).
+    last = None if scenario.end_s is not None else last_departure_s(scenario)
+    return RunInputs(scenario, net, humps, last)
+
+
+def utf8_file(path: _PathT) -> _PathT:
+    """``path``, once its contents are known to be UTF-8 text (the encoding of the hump
+    files read here), else a ValueError naming the file and the first bad byte."""
+    try:
+        Path(path).read_bytes().decode("utf-8")
+    except UnicodeDecodeError as error:
+        raise ValueError(f"{path}: not UTF-8 text ({error.reason} at byte {error.start})") from None
+    return path
 
 
 _NOT_XML = re.compile(r"[\x00-\x08\x0b\x0c\x0e-\x1f\ufffe\uffff]")

@@ -32,7 +32,7 @@ from .routing import sumo_options as routing_options
 
 if TYPE_CHECKING:  # annotations only: scenario and humps need not load with this module
     from .humps import Hump
-    from .scenario import Scenario
+    from .scenario import RunInputs, RunOptions, Scenario
 
 
 @dataclass
@@ -268,36 +268,69 @@ class _ConsoleInto:
         for fd, saved in zip(self._FDS, self._saved):
             os.dup2(saved, fd)
 
+    @contextlib.contextmanager
+    def released(self):
+        """Within an entered console: stdout and stderr back where they were while inside."""
+        self.__exit__()
+        try:
+            yield
+        finally:
+            self.__enter__()
+
     def close(self):
         os.close(self._log)
         for saved in self._saved:
             os.close(saved)
 
 
+@dataclass(frozen=True)
+class Simulation:
+    """One simulation of a run's inputs (:class:`.scenario.RunInputs`): the humps it watches
+    (``watched``: their crossings are traced), whether drivers respond to them (``control``;
+    the baseline's do not), its demand file (``routes``, written by humpsim; None: the
+    scenario's route files alone), where SUMO's outputs go (``out_dir``, each file named
+    ``<prefix><name>``), the edges of SUMO's noise output (``noise_edges``,
+    :func:`.network_outputs.noise_edges`), and the scenario it simulates when that is not the
+    inputs' own (``scenario``: the hump run's with hump-aware route weights,
+    :func:`.routing.with_hump_costs`)."""
+
+    prefix: str
+    watched: Sequence[Hump]
+    control: bool
+    routes: Path | None
+    out_dir: Path
+    noise_edges: Collection[str] = ()
+    scenario: Scenario | None = None
+
+
+PROGRESS_EVERY_S = 10.0
+"""Simulated time [s] between two calls of :func:`run_simulation`'s ``progress``."""
+
+
 def run_simulation(
-    scenario: Scenario,
-    humps: Sequence[Hump],
-    net: sumolib.net.Net,
-    routes: Path | None,
-    out_dir: Path,
-    prefix: str,
-    control: bool,
+    inputs: RunInputs,
+    simulation: Simulation,
+    options: RunOptions | None = None,
     progress: Callable[[float], object] | None = None,
-    use_traci: bool = False,
-    vehicle_model: str | None = None,
-    last_departure_s: float | None = None,
-    noise_edges: Collection[str] = (),
 ) -> SimulationRecord:
-    """Run one simulation; ``progress(elapsed_s)`` is called every simulated 10 s with the
-    time simulated since the scenario's begin; drivers respond to each ride class's vehicle
-    model (``scenario.vehicle``, of kind ``vehicle_model`` if given). A scenario without an
-    end needs ``last_departure_s`` (:func:`run_window`). SUMO's noise output covers
-    ``noise_edges`` (:func:`.network_outputs.noise_edges`)."""
-    out_dir = Path(out_dir).resolve()  # the output prefix climbs to it from the root
+    """Run one ``simulation`` of ``inputs`` with the controller in the loop: its drivers
+    respond to each ride class's vehicle model (``scenario.vehicle``, of kind
+    ``options.vehicle_model`` if given), through libsumo, or TraCI with ``options.use_traci``
+    (``options``: :class:`.scenario.RunOptions`, default all defaults).
+    ``progress(elapsed_s)`` is called every :data:`PROGRESS_EVERY_S` simulated seconds with the
+    time simulated since the scenario's begin. A scenario without an end runs until its demand
+    is done (``inputs.last_departure_s``, :func:`run_window`)."""
+    if options is None:
+        from .scenario import RunOptions
+
+        options = RunOptions()
+    scenario = simulation.scenario or inputs.scenario
+    use_traci, routes, prefix = options.use_traci, simulation.routes, simulation.prefix
+    out_dir = Path(simulation.out_dir).resolve()  # the output prefix climbs to it from the root
     start_cpu_s, controller_cpu_s = process_cpu_s(), 0.0
     sumo = importlib.import_module("traci" if use_traci else "libsumo")
     refused = (sumo.TraCIException, sumo.FatalTraCIError)
-    command = sumo_command(scenario, routes, out_dir, prefix, noise_edges=noise_edges)
+    command = sumo_command(scenario, routes, out_dir, prefix, noise_edges=simulation.noise_edges)
     log_path = out_dir / f"{prefix}sumo-messages.log"
     sumo_console = _ConsoleInto(log_path)
     try:
@@ -318,28 +351,31 @@ def run_simulation(
             motion = sumo_motion(sumo)
             controller = HumpController(
                 sumo,
-                humps,
+                simulation.watched,
                 scenario.ride_class,
-                lambda ride_class: scenario.vehicle(ride_class, vehicle_model),
+                lambda ride_class: scenario.vehicle(ride_class, options.vehicle_model),
                 scenario.driver,
                 scenario.seed,
-                control=control,
-                net=net,
+                control=simulation.control,
+                net=inputs.net,
                 approach_m=scenario.approach_m,
                 radius_m=scenario.radius_m,
                 motion=motion,
             )
-            begin, end, departing_until = run_window(scenario, last_departure_s)
-            next_report = begin + 10.0
-            while still_running(sumo, end, departing_until):
-                with sumo_console:  # only around SUMO's work: the progress bar writes there too
+            begin, end, departing_until = run_window(scenario, inputs.last_departure_s)
+            next_report, clock = begin + PROGRESS_EVERY_S, time.process_time
+            # SUMO's and the controller's output goes to the log for the whole loop; only the
+            # progress (the bar writes to the terminal) is let out.
+            with sumo_console:
+                while still_running(sumo, end, departing_until):
                     sumo.simulationStep()
-                    step_start_s = time.process_time()  # two clock reads a step: cheap
+                    step_start_s = clock()  # two clock reads a step: cheap
                     controller.step()
-                    controller_cpu_s += time.process_time() - step_start_s
-                if progress is not None and sumo.simulation.getTime() >= next_report:
-                    progress(sumo.simulation.getTime() - begin)
-                    next_report += 10.0
+                    controller_cpu_s += clock() - step_start_s
+                    if progress is not None and sumo.simulation.getTime() >= next_report:
+                        with sumo_console.released():
+                            progress(sumo.simulation.getTime() - begin)
+                        next_report += PROGRESS_EVERY_S
             controller.finish()
             end_time = sumo.simulation.getTime()
             version = sumo.getVersion()[1]
