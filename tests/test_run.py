@@ -628,6 +628,37 @@ def test_traces_have_every_step_over_the_hump_and_match_sumo_fcd(tmp_path):
     assert compared > 50
 
 
+def test_sumo_messages_go_to_the_log_and_progress_to_the_terminal(tmp_path, capfd):
+    """SUMO's console output stays in the run's messages log over the whole step loop, while
+    each progress call (every 10 simulated s, with the time simulated since the begin) writes
+    to the terminal; the log keeps nothing of the progress."""
+    import os
+
+    from humpsim.traffic import scenario as scenario_files
+    from humpsim.traffic.simulate import PROGRESS_EVERY_S, Simulation, run_simulation
+
+    path = write_scenario(tmp_path, duration_s=60)
+    path.write_text(
+        path.read_text().replace("[humps]", 'options = ["--verbose", "true"]\n[humps]')
+    )
+    scenario = scenario_files.load_scenario(path)
+    inputs = scenario_files.read_run_inputs(scenario)
+    routes = scenario_files.write_demand(scenario, tmp_path / "demand.rou.xml")
+    reported = []
+
+    def progress(elapsed_s):
+        reported.append(elapsed_s)
+        os.write(2, f"progress {elapsed_s:g}\n".encode())
+
+    simulation = Simulation("t.", inputs.humps, True, routes, tmp_path)
+    run_simulation(inputs, simulation, progress=progress)
+    err = capfd.readouterr().err
+    assert reported == pytest.approx([PROGRESS_EVERY_S * k for k in range(1, 7)], abs=0.11)
+    assert [line.split()[0] for line in err.splitlines()] == ["progress"] * len(reported)
+    log = (tmp_path / "t.sumo-messages.log").read_text()
+    assert "Loading net-file" in log and "progress" not in log
+
+
 def test_scenario_chooses_vehicle_models_rated_outputs_and_parameters(tmp_path):
     """``[vehicles]``: the quarter car for every class, or a bus rating only its rear seat,
     or a stiffer car seat, reach both the drivers (their crossing speeds) and the metrics."""

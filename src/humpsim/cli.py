@@ -1247,8 +1247,13 @@ _AFTER_INTERRUPT = {
 
 
 def main(argv: list[str] | None = None) -> int:
+    """Run the command of ``argv`` (default the process's own arguments) and return its exit
+    code; bad input is one line on stderr and :data:`EXIT_BAD_INPUT`."""
+    ends_process = argv is None  # the console script, `python -m humpsim.cli`
     argv = list(sys.argv[1:] if argv is None else argv)
     args = build_parser().parse_args(_edge_ids_as_values(argv))
+    if ends_process:
+        _freeze_garbage_collection()
     try:
         return args.func(args) or 0
     except BrokenPipeError:
@@ -1266,6 +1271,23 @@ def main(argv: list[str] | None = None) -> int:
             f"humpsim {args.command}: interrupted" + (f"; {left}" if left else ""), file=sys.stderr
         )
         return 130
+    finally:
+        if ends_process:
+            _freeze_garbage_collection()
+
+
+def _freeze_garbage_collection():
+    """Keep what the process holds now (the modules imported, at the end everything) out of
+    Python's cyclic garbage collector's full passes (``gc.freeze``): those objects live until
+    the process ends, and scanning them, during a command and in the passes of the
+    interpreter's exit, costs a ``humpsim run`` 0.15-0.3 CPU-s. Objects are still freed when
+    their last reference goes, and ``atexit`` handlers still run; garbage cycles among them
+    are left to the system at the process's end, unfinalized (humpsim closes its files and
+    SUMO itself). For the process's own command only, not for a caller of :func:`main` that
+    goes on."""
+    import gc
+
+    gc.freeze()
 
 
 if __name__ == "__main__":

@@ -331,15 +331,15 @@ def _window(scenario, last_departure, records):
 
 def _progress_bar(enabled, total):
     """A tqdm bar on a terminal; where stderr is a file or pipe (a log, CI), whole lines
-    instead (:class:`_ProgressLines`), which a log can hold."""
+    instead (:class:`_ProgressLines`), which a log can hold; nothing shown unless
+    ``enabled``."""
+    if not enabled or not sys.stderr.isatty():
+        return _ProgressLines(total, shown=enabled)
     from tqdm import tqdm
 
-    if enabled and not sys.stderr.isatty():
-        return _ProgressLines(total)
     return tqdm(
         total=total,
         unit="sim s",
-        disable=not enabled,
         leave=False,
         bar_format="{desc}: {percentage:3.0f}%|{bar}| {n:.0f}/{total:.0f} sim s "
         "[{elapsed}<{remaining}]",
@@ -348,12 +348,13 @@ def _progress_bar(enabled, total):
 
 class _ProgressLines:
     """Progress as a line on stderr when a phase begins (``set_description``) and at most one
-    every :attr:`interval_s` of wall time in between: the part of tqdm's interface a run uses."""
+    every :attr:`interval_s` of wall time in between (none unless ``shown``): the part of
+    tqdm's interface a run uses."""
 
     interval_s = 60.0
 
-    def __init__(self, total):
-        self.total, self.n, self.desc = total, 0.0, ""
+    def __init__(self, total, shown=True):
+        self.total, self.n, self.desc, self.shown = total, 0.0, "", shown
         self._last = time.monotonic()
 
     def __enter__(self):
@@ -372,6 +373,8 @@ class _ProgressLines:
             self._line()
 
     def _line(self):
+        if not self.shown:
+            return
         self._last = time.monotonic()
         print(f"{self.desc}: {self.n:.0f}/{self.total:.0f} sim s", file=sys.stderr, flush=True)
 

@@ -355,20 +355,22 @@ class RunInputs:
 
 
 def read_run_inputs(scenario: Scenario) -> RunInputs:
-    """The :class:`RunInputs` of ``scenario``: its network, its hump files (UTF-8 text,
-    :func:`utf8_file`) and the chain of its corridor edges in that network, checked with one
-    clear message each (ScenarioError, HumpFileError, ValueError naming the file)."""
-    net = hump_files.load_net(scenario.net)
+    """The :class:`RunInputs` of ``scenario``, checked with one clear message each
+    (ScenarioError, HumpFileError, ValueError naming the file): the scenario's own files first
+    (hump files UTF-8 text, :func:`utf8_file`; the demand's last departure, for a scenario
+    without an end), then the network and what stands on it (the humps, the chain of the
+    corridor's edges)."""
     for path in scenario.humps_files:
         utf8_file(path)
+    # Without an end the run lasts until its demand is done (the progress counts to it).
+    last = None if scenario.end_s is not None else last_departure_s(scenario)
+    net = hump_files.load_net(scenario.net)
     humps = read_scenario_humps(scenario, net)
     if scenario.corridor_edges:
         try:
             hump_files.chain_starts_m(net, scenario.corridor_edges)
         except ValueError as error:
             raise ScenarioError(f"{scenario.path}: corridor.edges: {error}") from None
-    # Without an end the run lasts until its demand is done (the progress counts to it).
-    last = None if scenario.end_s is not None else last_departure_s(scenario)
     return RunInputs(scenario, net, humps, last)
 
 
