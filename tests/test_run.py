@@ -638,9 +638,7 @@ def test_sumo_messages_go_to_the_log_and_progress_to_the_terminal(tmp_path, capf
     from humpsim.traffic.simulate import PROGRESS_EVERY_S, Simulation, run_simulation
 
     path = write_scenario(tmp_path, duration_s=60)
-    path.write_text(
-        path.read_text().replace("[humps]", 'options = ["--verbose", "true"]\n[humps]')
-    )
+    path.write_text(path.read_text().replace("[humps]", 'options = ["--verbose", "true"]\n[humps]'))
     scenario = scenario_files.load_scenario(path)
     inputs = scenario_files.read_run_inputs(scenario)
     routes = scenario_files.write_demand(scenario, tmp_path / "demand.rou.xml")
