@@ -549,6 +549,11 @@ def _ride_kernel(
     stride_re, stride_im = lam_stride.real.copy(), lam_stride.imag.copy()
     beta_re, beta_im = beta.real.copy(), beta.imag.copy()
     around_values = np.empty(2 * stride + 1)
+    # beta u of each axle's latest input (the same products: a vehicle standing on the hump
+    # keeps its input for many samples).
+    push_re = np.zeros((n_in, m))
+    push_im = np.zeros((n_in, m))
+    pushed_by = np.zeros(n_in)
     for i in range(n_fine.shape[0]):
         fine_n = n_fine[i]
         total = fine_n + n_free[i]
@@ -573,9 +578,14 @@ def _ride_kernel(
             if k < loaded_n:
                 for a in range(n_in):
                     if u[a, k] != 0.0:  # many samples: an axle off the hump
+                        if u[a, k] != pushed_by[a]:  # else the vehicle stands still
+                            pushed_by[a] = u[a, k]
+                            for j in range(m):
+                                push_re[a, j] = beta_re[j, a] * u[a, k]
+                                push_im[a, j] = beta_im[j, a] * u[a, k]
                         for j in range(m):
-                            q_re[j] += beta_re[j, a] * u[a, k]
-                            q_im[j] += beta_im[j, a] * u[a, k]
+                            q_re[j] += push_re[a, j]
+                            q_im[j] += push_im[a, j]
         if total > fine_n:
             for j in range(m):
                 z = complex(q_re[j], q_im[j]) * lam_offset[j]
@@ -900,8 +910,12 @@ def _path_on_hump(
         begin, stop = offsets[i], offsets[i] + kept[i]
         t, x, v = samples[0, begin:stop], samples[1, begin:stop], samples[2, begin:stop]
         rows = row_lengths[i]
+        before = np.searchsorted(t, entry_time[i], side="right")
         for k in range(rows):
-            front[k] = max(_path(t, x, v, entry_time[i] + dt * k, motion), 0.0)
+            query = entry_time[i] + dt * k
+            before = _samples_up_to(t, query, before)
+            interval = min(max(before - 1, 0), t.shape[0] - 2)  # as _interval
+            front[k] = max(_path_in(t, x, v, query, motion, interval), 0.0)
         for a in range(axle_offsets.shape[0]):
             offset = axle_offsets[a]
             k = 0
@@ -946,8 +960,8 @@ def trace_kinematics(traces: Iterable, length_m: float, motion: str = "hermite")
 
 _CROSSING_GRID = 64  # intervals of a trace step searched for a crossing: see _crossing_time
 
-# The path's helpers (_interval, _stop_time, _path, _path_speed, _hermite, _speed_at,
-# _crossing_time) are inlined into the kernels (numba's inline="always": the same operations,
+# The path's helpers (_interval, _samples_up_to, _stop_time, _path, _path_in, _path_speed,
+# _hermite, _hermite_in, _speed_at, _crossing_time) are inlined into the kernels (numba's inline="always": the same operations,
 # the same floats): as calls they took 9/10 of _path_on_hump's time (one call per 2 ms sample)
 # and of _trace_kernel's.
 
@@ -1050,6 +1064,18 @@ def _interval(t, query):
 
 
 @numba.njit(cache=True, inline="always")
+def _samples_up_to(t, query, known):
+    """``np.searchsorted(t, query, side="right")``, the number of samples of ``t`` at or
+    before ``query``, given ``known`` of them at or before an earlier query: a walk forward
+    from there, which a sweep of increasing queries (a few per trace step) needs instead of
+    a search each."""
+    n = known
+    while n < t.shape[0] and t[n] <= query:
+        n += 1
+    return n
+
+
+@numba.njit(cache=True, inline="always")
 def _stop_time(x, v, h, k):
     """Within a ballistic step k of ``h`` [s] that ends at rest having covered less than
     half the step at its start speed: the time [s] into the step at which an even
@@ -1064,7 +1090,12 @@ def _stop_time(x, v, h, k):
 def _path(t, x, v, query, motion):
     """Position [m] at time ``query`` [s] along the path of samples ``t`` [s], ``x`` [m],
     ``v`` [m/s] moving as ``motion`` (an index of :data:`MOTIONS`)."""
-    k = _interval(t, query)
+    return _path_in(t, x, v, query, motion, _interval(t, query))
+
+
+@numba.njit(cache=True, inline="always")
+def _path_in(t, x, v, query, motion, k):
+    """:func:`_path` at ``query`` [s] in its sample interval ``k`` (:func:`_interval`)."""
     h = t[k + 1] - t[k]
     if motion == _EULER:
         return x[k] + (x[k + 1] - x[k]) * (query - t[k]) / h
@@ -1073,7 +1104,7 @@ def _path(t, x, v, query, motion):
         if stop < np.inf:
             tau = min(max(query - t[k], 0.0), stop)
             return x[k] + v[k] * tau - 0.5 * v[k] / stop * tau**2
-    return _hermite(t, x, v, query)
+    return _hermite_in(t, x, v, query, k)
 
 
 @numba.njit(cache=True, inline="always")
@@ -1097,7 +1128,12 @@ def _path_speed(t, x, v, query, motion):
 def _hermite(t, x, v, query):
     """Cubic Hermite interpolation [m] of positions ``x`` [m] with slopes ``v`` [m/s] at
     increasing times ``t`` [s], evaluated at ``query`` [s] (extrapolated by the end cubics)."""
-    k = _interval(t, query)
+    return _hermite_in(t, x, v, query, _interval(t, query))
+
+
+@numba.njit(cache=True, inline="always")
+def _hermite_in(t, x, v, query, k):
+    """:func:`_hermite` at ``query`` [s] in its sample interval ``k`` (:func:`_interval`)."""
     h = t[k + 1] - t[k]
     s = (query - t[k]) / h
     h00, h10 = (1 + 2 * s) * (1 - s) ** 2, s * (1 - s) ** 2
