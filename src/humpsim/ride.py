@@ -45,6 +45,7 @@ References
 from __future__ import annotations
 
 import functools
+import itertools
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 
@@ -536,7 +537,6 @@ def _ride_kernel(
     path_im = np.empty((m, longest))
     y = np.empty((n_out, longest))
     u = np.zeros((n_in, longest))
-    values = np.empty(longest)
     lam_stride = lam**stride
     lam_offset = lam ** (stride // 2)
     # lam^j for j = -stride..stride: the fine-grid response around a coarse sample, exactly.
@@ -554,6 +554,7 @@ def _ride_kernel(
     push_re = np.zeros((n_in, m))
     push_im = np.zeros((n_in, m))
     pushed_by = np.zeros(n_in)
+    pushing = np.zeros(n_in, dtype=np.int64)
     for i in range(n_fine.shape[0]):
         fine_n = n_fine[i]
         total = fine_n + n_free[i]
@@ -569,12 +570,7 @@ def _ride_kernel(
         q_re[:] = 0.0
         q_im[:] = 0.0
         for k in range(fine_n):
-            for j in range(m):
-                path_re[j, k] = q_re[j]
-                path_im[j, k] = q_im[j]
-                re = q_re[j] * lam_re[j] - q_im[j] * lam_im[j]
-                q_im[j] = q_re[j] * lam_im[j] + q_im[j] * lam_re[j]
-                q_re[j] = re
+            loaded = 0  # axles on the hump at sample k, into pushing[:loaded]
             if k < loaded_n:
                 for a in range(n_in):
                     if u[a, k] != 0.0:  # many samples: an axle off the hump
@@ -583,9 +579,46 @@ def _ride_kernel(
                             for j in range(m):
                                 push_re[a, j] = beta_re[j, a] * u[a, k]
                                 push_im[a, j] = beta_im[j, a] * u[a, k]
-                        for j in range(m):
-                            q_re[j] += push_re[a, j]
-                            q_im[j] += push_im[a, j]
+                        pushing[loaded] = a
+                        loaded += 1
+            # Each mode once per sample: lam q, then each loaded axle's beta u in axle order
+            # (spelt out for none, one and two axles: a loop over them cost more than it does).
+            if loaded == 0:
+                for j in range(m):
+                    path_re[j, k] = q_re[j]
+                    path_im[j, k] = q_im[j]
+                    re = q_re[j] * lam_re[j] - q_im[j] * lam_im[j]
+                    q_im[j] = q_re[j] * lam_im[j] + q_im[j] * lam_re[j]
+                    q_re[j] = re
+            elif loaded == 1:
+                a = pushing[0]
+                for j in range(m):
+                    path_re[j, k] = q_re[j]
+                    path_im[j, k] = q_im[j]
+                    re = q_re[j] * lam_re[j] - q_im[j] * lam_im[j]
+                    im = q_re[j] * lam_im[j] + q_im[j] * lam_re[j]
+                    q_re[j] = re + push_re[a, j]
+                    q_im[j] = im + push_im[a, j]
+            elif loaded == 2:
+                a, b = pushing[0], pushing[1]
+                for j in range(m):
+                    path_re[j, k] = q_re[j]
+                    path_im[j, k] = q_im[j]
+                    re = q_re[j] * lam_re[j] - q_im[j] * lam_im[j]
+                    im = q_re[j] * lam_im[j] + q_im[j] * lam_re[j]
+                    q_re[j] = (re + push_re[a, j]) + push_re[b, j]
+                    q_im[j] = (im + push_im[a, j]) + push_im[b, j]
+            else:
+                for j in range(m):
+                    path_re[j, k] = q_re[j]
+                    path_im[j, k] = q_im[j]
+                    re = q_re[j] * lam_re[j] - q_im[j] * lam_im[j]
+                    im = q_re[j] * lam_im[j] + q_im[j] * lam_re[j]
+                    for axle in range(loaded):
+                        re += push_re[pushing[axle], j]
+                        im += push_im[pushing[axle], j]
+                    q_re[j] = re
+                    q_im[j] = im
         if total > fine_n:
             for j in range(m):
                 z = complex(q_re[j], q_im[j]) * lam_offset[j]
@@ -618,28 +651,22 @@ def _ride_kernel(
         for c in range(n_ch):
             row = y[channel_output[c]]
             sign = channel_sign[c]
-            if sign == 0.0:
-                for k in range(total):
-                    values[k] = abs(row[k])
-            else:
-                for k in range(total):
-                    values[k] = sign * row[k]
-            top = _first_largest(values, 0, fine_n)
-            best = values[top]
+            top = _first_largest(row, sign, 0, fine_n)
+            best = _signed(row[top], sign)
             if top == fine_n - 1:
                 refined = best
             else:
-                left = values[top - 1] if top > 0 else np.nan
-                refined = _refined_peak(left, best, values[top + 1])
+                left = _signed(row[top - 1], sign) if top > 0 else np.nan
+                refined = _refined_peak(left, best, _signed(row[top + 1], sign))
             if total > fine_n:
-                top = _first_largest(values, fine_n, total)
+                top = _first_largest(row, sign, fine_n, total)
                 o = channel_output[c]
                 for j in range(2 * stride + 1):
                     acc = 0.0
                     for mode in range(m):
                         z = around[j, mode] * complex(path_re[mode, top], path_im[mode, top])
                         acc += gamma[o, mode].real * z.real - gamma[o, mode].imag * z.imag
-                    around_values[j] = abs(acc) if sign == 0.0 else sign * acc
+                    around_values[j] = _signed(acc, sign)
                 peak = np.argmax(around_values)
                 if 0 < peak < 2 * stride:
                     fine_peak = _refined_peak(
@@ -690,16 +717,36 @@ def _ride_kernel(
                     histories[i, k, o + 1] = y[o, k]
 
 
+@numba.njit(cache=True, inline="always")
+def _signed(value, sign):
+    """A channel's value of output sample ``value``: ``sign`` times it, or |value| for sign 0."""
+    return abs(value) if sign == 0.0 else sign * value
+
+
 @numba.njit(cache=True)
-def _first_largest(values, begin, end):
-    """Index of the first largest of ``values[begin:end]`` (``begin`` if none is larger than
-    -inf, e.g. all NaN)."""
+def _first_largest(row, sign, begin, end):
+    """Index of the first largest of ``_signed(row[k], sign)`` for k in ``begin..end - 1``
+    (``begin`` if none is larger than -inf, e.g. all NaN); one sweep, the channel's values
+    not stored."""
     top = begin
     best = -np.inf
-    for k in range(begin, end):
-        if values[k] > best:
-            best = values[k]
-            top = k
+    if sign == 0.0:
+        for k in range(begin, end):
+            value = abs(row[k])
+            if value > best:
+                best = value
+                top = k
+    elif sign == 1.0:  # the same values, without the multiplication
+        for k in range(begin, end):
+            if row[k] > best:
+                best = row[k]
+                top = k
+    else:
+        for k in range(begin, end):
+            value = sign * row[k]
+            if value > best:
+                best = value
+                top = k
     return top
 
 
@@ -984,7 +1031,7 @@ def _prepare_traces(traces, length_m, motion="hermite"):
     )
     if np.any(counts != counts[0]) or np.any(counts[0] == 0):
         raise ValueError("a trace needs as many times as positions and speeds, at least one")
-    t, x, v = (np.concatenate(column, dtype=float) if traces else np.zeros(0) for column in columns)
+    t, x, v = (_laid_end_to_end(column, int(counts[0].sum())) for column in columns)
     counts = counts[0]
     offsets = np.cumsum(counts) - counts
     first, last = x[offsets], x[offsets + counts - 1]
@@ -1002,6 +1049,15 @@ def _prepare_traces(traces, length_m, motion="hermite"):
     if np.any(kept < 2):
         raise ValueError("a trace needs samples at two or more increasing times")
     return samples, offsets, kept, TraceKinematics(*kinematics)
+
+
+def _laid_end_to_end(column, size):
+    """One float array [size] of a column of traces' sequences laid one after another: from
+    lists (SUMO's traces arrive as lists) by one iteration over all their numbers, half the
+    time of converting each list to an array first; arrays as they are."""
+    if all(isinstance(values, np.ndarray) for values in column):
+        return np.concatenate(column, dtype=float) if column else np.zeros(0)
+    return np.fromiter(itertools.chain.from_iterable(column), dtype=float, count=size)
 
 
 @numba.njit(cache=True)
