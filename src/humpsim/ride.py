@@ -193,11 +193,18 @@ class DiscreteRideModel:
 
 
 @functools.lru_cache(maxsize=64)
+def linear_model(vehicle: VehicleModel) -> LinearVehicle:
+    """``vehicle.state_space()``, once per vehicle (cached: building it costs about 0.6 ms,
+    paid by every call of the solver otherwise). Shared: not to be modified."""
+    return vehicle.state_space()
+
+
+@functools.lru_cache(maxsize=64)
 def discretise(vehicle: VehicleModel, dt_s: float = DEFAULT_DT_S) -> DiscreteRideModel:
     """Discretise the ride model of ``vehicle`` (a model of :mod:`humpsim.vehicles`) exactly
     for a road input linear over each ``dt_s`` [s]; see the module docstring. Cached: one
     matrix exponential per (vehicle, dt)."""
-    linear = vehicle.state_space()
+    linear = linear_model(vehicle)
     ss = ride_state_space(linear)
     A, B, C, D = ss.A, ss.B, ss.C, ss.D
     continuous, V = _block_eigenvectors(A, ss.blocks)
@@ -341,7 +348,7 @@ def evaluate_road_input(
         Keep each crossing's time histories.
     """
     rows = [np.atleast_2d(np.asarray(r, dtype=float)) for r in road_z_m]
-    axles = len(vehicle.state_space().axle_names)
+    axles = len(linear_model(vehicle).axle_names)
     if any(r.shape[0] != axles for r in rows):
         raise ValueError(
             f"vehicle {vehicle.name!r} has {axles} axles, a road input has "
@@ -374,7 +381,7 @@ class AxleRoad:
 def _evaluate_flat_road(vehicle, road: AxleRoad, n_exit, dt_s, keep_histories):
     """:func:`evaluate_road_input` of crossings whose road under each axle is ``road``."""
     model = discretise(vehicle, float(dt_s))
-    linear = vehicle.state_space()
+    linear = linear_model(vehicle)
     n_exit = np.asarray(n_exit, dtype=np.int64)
     if np.any(n_exit < _MIN_SAMPLES_ON_HUMP):
         worst = int(np.argmin(n_exit))
@@ -777,7 +784,7 @@ def constant_speed(
     speeds = np.atleast_1d(np.asarray(speed_ms, dtype=float))
     if np.any(~np.isfinite(speeds)) or np.any(speeds <= 0):
         raise ValueError(f"speeds must be positive, got {speeds.tolist()}")
-    offsets_m = vehicle.state_space().axle_offsets_m
+    offsets_m = linear_model(vehicle).axle_offsets_m
     span_m = profile.length_m + offsets_m.max()
     samples = span_m / (speeds * dt_s)
     if samples.sum() > _MAX_SAMPLES:
@@ -889,7 +896,7 @@ def speed_traces(
     increase are dropped and negative speeds are taken as 0. Each crossing is sampled every
     ``dt_s`` [s] from the front axle's arrival at the leading edge until the last axle has
     left the hump; the other axles follow the front one's path at their offsets."""
-    offsets_m = vehicle.state_space().axle_offsets_m
+    offsets_m = linear_model(vehicle).axle_offsets_m
     length_m = profile.length_m + offsets_m.max()
     samples, offsets, kept, kinematics = _prepare_traces(traces, length_m, motion)
     duration_s = kinematics.exit_time_s - kinematics.entry_time_s
@@ -1008,9 +1015,9 @@ def trace_kinematics(traces: Iterable, length_m: float, motion: str = "hermite")
 _CROSSING_GRID = 64  # intervals of a trace step searched for a crossing: see _crossing_time
 
 # The path's helpers (_interval, _samples_up_to, _stop_time, _path, _path_in, _path_speed,
-# _hermite, _hermite_in, _speed_at, _crossing_time) are inlined into the kernels (numba's inline="always": the same operations,
-# the same floats): as calls they took 9/10 of _path_on_hump's time (one call per 2 ms sample)
-# and of _trace_kernel's.
+# _hermite, _hermite_in, _speed_at, _crossing_time) are inlined into the kernels (numba's
+# inline="always": the same operations, the same floats): as calls they took 9/10 of
+# _path_on_hump's time (one call per 2 ms sample) and of _trace_kernel's.
 
 
 def _prepare_traces(traces, length_m, motion="hermite"):
