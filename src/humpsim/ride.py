@@ -45,6 +45,7 @@ References
 from __future__ import annotations
 
 import functools
+import itertools
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 
@@ -192,11 +193,18 @@ class DiscreteRideModel:
 
 
 @functools.lru_cache(maxsize=64)
+def linear_model(vehicle: VehicleModel) -> LinearVehicle:
+    """``vehicle.state_space()``, once per vehicle (cached: building it costs about 0.6 ms,
+    paid by every call of the solver otherwise). Shared: not to be modified."""
+    return vehicle.state_space()
+
+
+@functools.lru_cache(maxsize=64)
 def discretise(vehicle: VehicleModel, dt_s: float = DEFAULT_DT_S) -> DiscreteRideModel:
     """Discretise the ride model of ``vehicle`` (a model of :mod:`humpsim.vehicles`) exactly
     for a road input linear over each ``dt_s`` [s]; see the module docstring. Cached: one
     matrix exponential per (vehicle, dt)."""
-    linear = vehicle.state_space()
+    linear = linear_model(vehicle)
     ss = ride_state_space(linear)
     A, B, C, D = ss.A, ss.B, ss.C, ss.D
     continuous, V = _block_eigenvectors(A, ss.blocks)
@@ -340,7 +348,7 @@ def evaluate_road_input(
         Keep each crossing's time histories.
     """
     rows = [np.atleast_2d(np.asarray(r, dtype=float)) for r in road_z_m]
-    axles = len(vehicle.state_space().axle_names)
+    axles = len(linear_model(vehicle).axle_names)
     if any(r.shape[0] != axles for r in rows):
         raise ValueError(
             f"vehicle {vehicle.name!r} has {axles} axles, a road input has "
@@ -373,7 +381,7 @@ class AxleRoad:
 def _evaluate_flat_road(vehicle, road: AxleRoad, n_exit, dt_s, keep_histories):
     """:func:`evaluate_road_input` of crossings whose road under each axle is ``road``."""
     model = discretise(vehicle, float(dt_s))
-    linear = vehicle.state_space()
+    linear = linear_model(vehicle)
     n_exit = np.asarray(n_exit, dtype=np.int64)
     if np.any(n_exit < _MIN_SAMPLES_ON_HUMP):
         worst = int(np.argmin(n_exit))
@@ -536,7 +544,6 @@ def _ride_kernel(
     path_im = np.empty((m, longest))
     y = np.empty((n_out, longest))
     u = np.zeros((n_in, longest))
-    values = np.empty(longest)
     lam_stride = lam**stride
     lam_offset = lam ** (stride // 2)
     # lam^j for j = -stride..stride: the fine-grid response around a coarse sample, exactly.
@@ -549,6 +556,12 @@ def _ride_kernel(
     stride_re, stride_im = lam_stride.real.copy(), lam_stride.imag.copy()
     beta_re, beta_im = beta.real.copy(), beta.imag.copy()
     around_values = np.empty(2 * stride + 1)
+    # beta u of each axle's latest input (the same products: a vehicle standing on the hump
+    # keeps its input for many samples).
+    push_re = np.zeros((n_in, m))
+    push_im = np.zeros((n_in, m))
+    pushed_by = np.zeros(n_in)
+    pushing = np.zeros(n_in, dtype=np.int64)
     for i in range(n_fine.shape[0]):
         fine_n = n_fine[i]
         total = fine_n + n_free[i]
@@ -564,18 +577,55 @@ def _ride_kernel(
         q_re[:] = 0.0
         q_im[:] = 0.0
         for k in range(fine_n):
-            for j in range(m):
-                path_re[j, k] = q_re[j]
-                path_im[j, k] = q_im[j]
-                re = q_re[j] * lam_re[j] - q_im[j] * lam_im[j]
-                q_im[j] = q_re[j] * lam_im[j] + q_im[j] * lam_re[j]
-                q_re[j] = re
+            loaded = 0  # axles on the hump at sample k, into pushing[:loaded]
             if k < loaded_n:
                 for a in range(n_in):
                     if u[a, k] != 0.0:  # many samples: an axle off the hump
-                        for j in range(m):
-                            q_re[j] += beta_re[j, a] * u[a, k]
-                            q_im[j] += beta_im[j, a] * u[a, k]
+                        if u[a, k] != pushed_by[a]:  # else the vehicle stands still
+                            pushed_by[a] = u[a, k]
+                            for j in range(m):
+                                push_re[a, j] = beta_re[j, a] * u[a, k]
+                                push_im[a, j] = beta_im[j, a] * u[a, k]
+                        pushing[loaded] = a
+                        loaded += 1
+            # Each mode once per sample: lam q, then each loaded axle's beta u in axle order
+            # (spelt out for none, one and two axles: a loop over them cost more than it does).
+            if loaded == 0:
+                for j in range(m):
+                    path_re[j, k] = q_re[j]
+                    path_im[j, k] = q_im[j]
+                    re = q_re[j] * lam_re[j] - q_im[j] * lam_im[j]
+                    q_im[j] = q_re[j] * lam_im[j] + q_im[j] * lam_re[j]
+                    q_re[j] = re
+            elif loaded == 1:
+                a = pushing[0]
+                for j in range(m):
+                    path_re[j, k] = q_re[j]
+                    path_im[j, k] = q_im[j]
+                    re = q_re[j] * lam_re[j] - q_im[j] * lam_im[j]
+                    im = q_re[j] * lam_im[j] + q_im[j] * lam_re[j]
+                    q_re[j] = re + push_re[a, j]
+                    q_im[j] = im + push_im[a, j]
+            elif loaded == 2:
+                a, b = pushing[0], pushing[1]
+                for j in range(m):
+                    path_re[j, k] = q_re[j]
+                    path_im[j, k] = q_im[j]
+                    re = q_re[j] * lam_re[j] - q_im[j] * lam_im[j]
+                    im = q_re[j] * lam_im[j] + q_im[j] * lam_re[j]
+                    q_re[j] = (re + push_re[a, j]) + push_re[b, j]
+                    q_im[j] = (im + push_im[a, j]) + push_im[b, j]
+            else:
+                for j in range(m):
+                    path_re[j, k] = q_re[j]
+                    path_im[j, k] = q_im[j]
+                    re = q_re[j] * lam_re[j] - q_im[j] * lam_im[j]
+                    im = q_re[j] * lam_im[j] + q_im[j] * lam_re[j]
+                    for axle in range(loaded):
+                        re += push_re[pushing[axle], j]
+                        im += push_im[pushing[axle], j]
+                    q_re[j] = re
+                    q_im[j] = im
         if total > fine_n:
             for j in range(m):
                 z = complex(q_re[j], q_im[j]) * lam_offset[j]
@@ -608,28 +658,22 @@ def _ride_kernel(
         for c in range(n_ch):
             row = y[channel_output[c]]
             sign = channel_sign[c]
-            if sign == 0.0:
-                for k in range(total):
-                    values[k] = abs(row[k])
-            else:
-                for k in range(total):
-                    values[k] = sign * row[k]
-            top = _first_largest(values, 0, fine_n)
-            best = values[top]
+            top = _first_largest(row, sign, 0, fine_n)
+            best = _signed(row[top], sign)
             if top == fine_n - 1:
                 refined = best
             else:
-                left = values[top - 1] if top > 0 else np.nan
-                refined = _refined_peak(left, best, values[top + 1])
+                left = _signed(row[top - 1], sign) if top > 0 else np.nan
+                refined = _refined_peak(left, best, _signed(row[top + 1], sign))
             if total > fine_n:
-                top = _first_largest(values, fine_n, total)
+                top = _first_largest(row, sign, fine_n, total)
                 o = channel_output[c]
                 for j in range(2 * stride + 1):
                     acc = 0.0
                     for mode in range(m):
                         z = around[j, mode] * complex(path_re[mode, top], path_im[mode, top])
                         acc += gamma[o, mode].real * z.real - gamma[o, mode].imag * z.imag
-                    around_values[j] = abs(acc) if sign == 0.0 else sign * acc
+                    around_values[j] = _signed(acc, sign)
                 peak = np.argmax(around_values)
                 if 0 < peak < 2 * stride:
                     fine_peak = _refined_peak(
@@ -680,16 +724,36 @@ def _ride_kernel(
                     histories[i, k, o + 1] = y[o, k]
 
 
+@numba.njit(cache=True, inline="always")
+def _signed(value, sign):
+    """A channel's value of output sample ``value``: ``sign`` times it, or |value| for sign 0."""
+    return abs(value) if sign == 0.0 else sign * value
+
+
 @numba.njit(cache=True)
-def _first_largest(values, begin, end):
-    """Index of the first largest of ``values[begin:end]`` (``begin`` if none is larger than
-    -inf, e.g. all NaN)."""
+def _first_largest(row, sign, begin, end):
+    """Index of the first largest of ``_signed(row[k], sign)`` for k in ``begin..end - 1``
+    (``begin`` if none is larger than -inf, e.g. all NaN); one sweep, the channel's values
+    not stored."""
     top = begin
     best = -np.inf
-    for k in range(begin, end):
-        if values[k] > best:
-            best = values[k]
-            top = k
+    if sign == 0.0:
+        for k in range(begin, end):
+            value = abs(row[k])
+            if value > best:
+                best = value
+                top = k
+    elif sign == 1.0:  # the same values, without the multiplication
+        for k in range(begin, end):
+            if row[k] > best:
+                best = row[k]
+                top = k
+    else:
+        for k in range(begin, end):
+            value = sign * row[k]
+            if value > best:
+                best = value
+                top = k
     return top
 
 
@@ -720,7 +784,7 @@ def constant_speed(
     speeds = np.atleast_1d(np.asarray(speed_ms, dtype=float))
     if np.any(~np.isfinite(speeds)) or np.any(speeds <= 0):
         raise ValueError(f"speeds must be positive, got {speeds.tolist()}")
-    offsets_m = vehicle.state_space().axle_offsets_m
+    offsets_m = linear_model(vehicle).axle_offsets_m
     span_m = profile.length_m + offsets_m.max()
     samples = span_m / (speeds * dt_s)
     if samples.sum() > _MAX_SAMPLES:
@@ -832,7 +896,7 @@ def speed_traces(
     increase are dropped and negative speeds are taken as 0. Each crossing is sampled every
     ``dt_s`` [s] from the front axle's arrival at the leading edge until the last axle has
     left the hump; the other axles follow the front one's path at their offsets."""
-    offsets_m = vehicle.state_space().axle_offsets_m
+    offsets_m = linear_model(vehicle).axle_offsets_m
     length_m = profile.length_m + offsets_m.max()
     samples, offsets, kept, kinematics = _prepare_traces(traces, length_m, motion)
     duration_s = kinematics.exit_time_s - kinematics.entry_time_s
@@ -900,8 +964,12 @@ def _path_on_hump(
         begin, stop = offsets[i], offsets[i] + kept[i]
         t, x, v = samples[0, begin:stop], samples[1, begin:stop], samples[2, begin:stop]
         rows = row_lengths[i]
+        before = np.searchsorted(t, entry_time[i], side="right")
         for k in range(rows):
-            front[k] = max(_path(t, x, v, entry_time[i] + dt * k, motion), 0.0)
+            query = entry_time[i] + dt * k
+            before = _samples_up_to(t, query, before)
+            interval = min(max(before - 1, 0), t.shape[0] - 2)  # as _interval
+            front[k] = max(_path_in(t, x, v, query, motion, interval), 0.0)
         for a in range(axle_offsets.shape[0]):
             offset = axle_offsets[a]
             k = 0
@@ -946,10 +1014,10 @@ def trace_kinematics(traces: Iterable, length_m: float, motion: str = "hermite")
 
 _CROSSING_GRID = 64  # intervals of a trace step searched for a crossing: see _crossing_time
 
-# The path's helpers (_interval, _stop_time, _path, _path_speed, _hermite, _speed_at,
-# _crossing_time) are inlined into the kernels (numba's inline="always": the same operations,
-# the same floats): as calls they took 9/10 of _path_on_hump's time (one call per 2 ms sample)
-# and of _trace_kernel's.
+# The path's helpers (_interval, _samples_up_to, _stop_time, _path, _path_in, _path_speed,
+# _hermite, _hermite_in, _speed_at, _crossing_time) are inlined into the kernels (numba's
+# inline="always": the same operations, the same floats): as calls they took 9/10 of
+# _path_on_hump's time (one call per 2 ms sample) and of _trace_kernel's.
 
 
 def _prepare_traces(traces, length_m, motion="hermite"):
@@ -970,7 +1038,7 @@ def _prepare_traces(traces, length_m, motion="hermite"):
     )
     if np.any(counts != counts[0]) or np.any(counts[0] == 0):
         raise ValueError("a trace needs as many times as positions and speeds, at least one")
-    t, x, v = (np.concatenate(column, dtype=float) if traces else np.zeros(0) for column in columns)
+    t, x, v = (_laid_end_to_end(column, int(counts[0].sum())) for column in columns)
     counts = counts[0]
     offsets = np.cumsum(counts) - counts
     first, last = x[offsets], x[offsets + counts - 1]
@@ -988,6 +1056,15 @@ def _prepare_traces(traces, length_m, motion="hermite"):
     if np.any(kept < 2):
         raise ValueError("a trace needs samples at two or more increasing times")
     return samples, offsets, kept, TraceKinematics(*kinematics)
+
+
+def _laid_end_to_end(column, size):
+    """One float array [size] of a column of traces' sequences laid one after another: from
+    lists (SUMO's traces arrive as lists) by one iteration over all their numbers, half the
+    time of converting each list to an array first; arrays as they are."""
+    if all(isinstance(values, np.ndarray) for values in column):
+        return np.concatenate(column, dtype=float) if column else np.zeros(0)
+    return np.fromiter(itertools.chain.from_iterable(column), dtype=float, count=size)
 
 
 @numba.njit(cache=True)
@@ -1050,6 +1127,18 @@ def _interval(t, query):
 
 
 @numba.njit(cache=True, inline="always")
+def _samples_up_to(t, query, known):
+    """``np.searchsorted(t, query, side="right")``, the number of samples of ``t`` at or
+    before ``query``, given ``known`` of them at or before an earlier query: a walk forward
+    from there, which a sweep of increasing queries (a few per trace step) needs instead of
+    a search each."""
+    n = known
+    while n < t.shape[0] and t[n] <= query:
+        n += 1
+    return n
+
+
+@numba.njit(cache=True, inline="always")
 def _stop_time(x, v, h, k):
     """Within a ballistic step k of ``h`` [s] that ends at rest having covered less than
     half the step at its start speed: the time [s] into the step at which an even
@@ -1064,7 +1153,12 @@ def _stop_time(x, v, h, k):
 def _path(t, x, v, query, motion):
     """Position [m] at time ``query`` [s] along the path of samples ``t`` [s], ``x`` [m],
     ``v`` [m/s] moving as ``motion`` (an index of :data:`MOTIONS`)."""
-    k = _interval(t, query)
+    return _path_in(t, x, v, query, motion, _interval(t, query))
+
+
+@numba.njit(cache=True, inline="always")
+def _path_in(t, x, v, query, motion, k):
+    """:func:`_path` at ``query`` [s] in its sample interval ``k`` (:func:`_interval`)."""
     h = t[k + 1] - t[k]
     if motion == _EULER:
         return x[k] + (x[k + 1] - x[k]) * (query - t[k]) / h
@@ -1073,7 +1167,7 @@ def _path(t, x, v, query, motion):
         if stop < np.inf:
             tau = min(max(query - t[k], 0.0), stop)
             return x[k] + v[k] * tau - 0.5 * v[k] / stop * tau**2
-    return _hermite(t, x, v, query)
+    return _hermite_in(t, x, v, query, k)
 
 
 @numba.njit(cache=True, inline="always")
@@ -1097,7 +1191,12 @@ def _path_speed(t, x, v, query, motion):
 def _hermite(t, x, v, query):
     """Cubic Hermite interpolation [m] of positions ``x`` [m] with slopes ``v`` [m/s] at
     increasing times ``t`` [s], evaluated at ``query`` [s] (extrapolated by the end cubics)."""
-    k = _interval(t, query)
+    return _hermite_in(t, x, v, query, _interval(t, query))
+
+
+@numba.njit(cache=True, inline="always")
+def _hermite_in(t, x, v, query, k):
+    """:func:`_hermite` at ``query`` [s] in its sample interval ``k`` (:func:`_interval`)."""
     h = t[k + 1] - t[k]
     s = (query - t[k]) / h
     h00, h10 = (1 + 2 * s) * (1 - s) ** 2, s * (1 - s) ** 2
