@@ -272,16 +272,26 @@ def test_held_up_vehicles_stay_close_across_steps(two_steps):
     assert abs(peak) < 0.05
 
 
-def test_watching_each_step_drives_and_captures_as_visiting(tmp_path, monkeypatch):
+@pytest.mark.parametrize(("spacing_m", "share_alike"), [(200.0, 1.0), (25.0, 0.99)])
+def test_watching_each_step_drives_and_captures_as_visiting(
+    tmp_path, monkeypatch, spacing_m, share_alike
+):
     """At SUMO's 1 s step the controller watches a vehicle near its next event each step
     (a subscription) instead of scheduling visits by bounds: the same speed orders at the same
     steps, so the same crossings, speeds and ride metrics (to rounding: a trace may start a
     step earlier, ahead of the hump), and the same approach speeds (read from the steps'
-    samples instead of two visits)."""
+    samples instead of two visits). With humps 25 m apart a held vehicle's rear clears one
+    while its trace over the next records (released on that step either way) and approach
+    points overlap; there a vehicle already slower than its crossing speed may be held a step
+    apart (docs/capture.md), so 1 % of the crossings may differ."""
     from humpsim.traffic import controller
 
     path = write_scenario(
-        tmp_path, duration_s=400, vehicles_per_hour=600, mix={"car": 0.8, "truck": 0.2}
+        tmp_path,
+        duration_s=400,
+        vehicles_per_hour=600,
+        mix={"car": 0.8, "truck": 0.2},
+        spacing_m=spacing_m,
     )
     with_top_level(path, "step_length_s = 1.0")
     watched = run_scenario(path, tmp_path / "watched", progress=False, plots=False).crossings
@@ -293,10 +303,10 @@ def test_watching_each_step_drives_and_captures_as_visiting(tmp_path, monkeypatc
     assert len(watched) > 100
     assert watched[key].equals(visited[key])
     numbers = watched.select_dtypes("number").columns
+    alike = np.ones(len(watched), dtype=bool)
     for column in numbers:
-        assert np.allclose(
-            watched[column], visited[column], rtol=1e-9, atol=1e-9, equal_nan=True
-        ), column
+        alike &= np.isclose(watched[column], visited[column], rtol=1e-9, atol=1e-9, equal_nan=True)
+    assert alike.mean() >= share_alike
     others = watched.columns.difference(numbers)
     assert watched[others].equals(visited[others])
 

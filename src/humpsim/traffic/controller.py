@@ -14,9 +14,10 @@ the step length. At SUMO steps of 0.5 s or more (its default is 1 s) a vehicle w
 visit is due within a few steps is watched instead: subscribed to its odometer and speed, and
 visited on the first step one of its events can come, judged from where it is (its
 acceleration bounds the next step's travel) rather than from a bound on when it can get
-there; the steps' samples give the approach speed. The same orders fall on the same steps; a
-coarse step otherwise asks for a visit nearly every step near a hump. Per (vehicle, hump)
-pair the events are:
+there; the steps' samples give the approach speed. Each order then falls on the first step
+it is due, where a visit timed by bounds may give a hold a step later (a vehicle already
+slower than its crossing speed, whose zone grows as it speeds up); a coarse step otherwise
+asks for a visit nearly every step near a hump. Per (vehicle, hump) pair the events are:
 
 - the approach point (``approach_m`` ahead of the leading edge): two visits one step apart
   straddle it, and the approach speed is interpolated between them (hump run only);
@@ -326,7 +327,8 @@ class _Watch:
     the first step it is at or past ``at_m``, or ``before_m`` is within one step's reach
     (the most the next step can cover: an event the vehicle must be seen short of), or
     ``trace_m`` within two (a trace's start), or ``braking`` (a pair) says brake, or at
-    ``at_s``. Meanwhile the steps themselves give ``approach``'s (a pair) approach speed."""
+    ``at_s``, or once off route edge ``route_index`` (a junction passed: measured again).
+    Meanwhile the steps themselves give ``approach``'s (a pair) approach speed."""
 
     at_m: float = math.inf
     before_m: float = math.inf
@@ -334,6 +336,7 @@ class _Watch:
     at_s: float = math.inf
     braking: _Pair | None = None
     approach: _Pair | None = None
+    route_index: int | None = None  # while a hump ahead is placed within its drift only
 
 
 @dataclass(eq=False)
@@ -506,7 +509,9 @@ class HumpController:
         self._polled: set[str] = set()  # vehicles watched (_Watch), subscribed like those
         self._poll_steps = _POLL_STEPS if self._step_s >= _POLL_FROM_STEP_S else 0
         constants = sumo.constants
-        self._sampled = (constants.VAR_DISTANCE, constants.VAR_SPEED)
+        # The route index too: a watched vehicle whose humps ahead are not yet exactly placed
+        # is looked at (and measured) again when it has passed a junction.
+        self._sampled = (constants.VAR_DISTANCE, constants.VAR_SPEED, constants.VAR_ROUTE_INDEX)
         self._lane_vars = (constants.VAR_LANE_ID, constants.VAR_LANEPOSITION)
 
     # -- per step ------------------------------------------------------------------------
@@ -542,7 +547,7 @@ class HumpController:
         """This step's sample of every trace being recorded, and a visit now for each
         polled vehicle that is due and each vehicle whose traces are all complete (no longer
         sampled) or dropped."""
-        distance_id, speed_id = self._sampled
+        distance_id, speed_id, route_index_id = self._sampled
         lane_id, lane_pos_id = self._lane_vars
         step = self._step_s
         for vehicle_id, values in self.sumo.vehicle.getAllSubscriptionResults().items():
@@ -557,6 +562,10 @@ class HumpController:
                     or odometer + 2 * reach >= watch.trace_m
                     or now + 1e-6 >= watch.at_s
                     or (watch.braking is not None and self._may_brake(vehicle, odometer, speed))
+                    or (
+                        watch.route_index is not None
+                        and values[route_index_id] != watch.route_index
+                    )
                 ):
                     vehicle.watch, vehicle.due_s = None, now  # still subscribed: visit decides
                     heapq.heappush(self._visits, (now, vehicle_id))
@@ -567,7 +576,8 @@ class HumpController:
                         watch.approach = None
             if vehicle_id not in self._recording:
                 continue
-            recording = dropped = False
+            recording = dropped = held_recorded = False
+            held = vehicle.mode_pair
             for pair in vehicle.pairs:
                 if pair.state != _RECORDING:
                     continue
@@ -578,20 +588,24 @@ class HumpController:
                         continue
                 self._record(pair, now, odometer - pair.entry_m, speed)
                 recording = recording or pair.state == _RECORDING
+                held_recorded = held_recorded or (pair is held and pair.state == _RECORDED)
             if dropped:  # its speed order may have been for it: visit it now
                 vehicle.pairs = [p for p in vehicle.pairs if p.state != _DROPPED]
             if not recording:
                 self._stop_sampling(vehicle_id)
-                watch = vehicle.watch
-                held = vehicle.mode_pair
-                if not dropped and watch is not None and held is not None:
-                    if held.state == _RECORDED:  # released once its rear has cleared the hump
-                        watch.at_m = min(watch.at_m, held.entry_m + self._rear_clear_m(held))
-                    if odometer < watch.at_m:
-                        continue  # polled: the watch has its events
-            if (dropped or not recording) and vehicle.due_s != now:
-                vehicle.watch, vehicle.due_s = None, now
-                heapq.heappush(self._visits, (now, vehicle_id))
+            # A visit now when traces are dropped or all complete, or when the held hump's is
+            # (its release is due once the rear has cleared it, another trace recording or
+            # not); a polled vehicle's watch takes the release instead.
+            if not (dropped or not recording or held_recorded) or vehicle.due_s == now:
+                continue
+            watch = vehicle.watch
+            if not dropped and watch is not None and held is not None:
+                if held.state == _RECORDED:
+                    watch.at_m = min(watch.at_m, held.entry_m + self._rear_clear_m(held))
+                if odometer < watch.at_m:
+                    continue  # polled: the watch has its events
+            vehicle.watch, vehicle.due_s = None, now
+            heapq.heappush(self._visits, (now, vehicle_id))
 
     def _may_brake(self, vehicle, odometer, speed):
         """Whether the braking condition of :meth:`_control` may hold now for the hump the
@@ -865,6 +879,8 @@ class HumpController:
                     )
                     if pair.approach_done and watch.approach is pair:
                         watch.approach = None
+                    elif watch.approach is not pair and approach_visit <= now + step + 1e-9:
+                        watch.at_s = min(watch.at_s, approach_visit)  # straddled by visits
                     next_visit = min(next_visit, approach_visit)
                 if to_go > trigger:
                     next_visit = min(
@@ -912,6 +928,8 @@ class HumpController:
         vehicle.due_s = max(next_visit, now + step)
         if vehicle.due_s <= now + self._poll_steps * step + 1e-6:
             # Due soon: watched each step, visited when an event can come.
+            if any(p.state == _AHEAD and p.drift_m and not p.anchored for p in vehicle.pairs):
+                watch.route_index = getters.getRouteIndex(vehicle_id)
             vehicle.watch, vehicle.due_s = watch, math.inf
             if vehicle_id not in self._polled:
                 self._polled.add(vehicle_id)
