@@ -84,15 +84,14 @@ _TRACE_LEAD_M = 1.0
 # below its envelope when the braking order ends is let go rather than held.
 _BELOW_ENVELOPE_MS = 1.0
 
-# A vehicle whose next visit is due within this many steps is watched instead ("polled"):
+# A vehicle whose next visit is due within _POLL_STEPS steps is watched instead ("polled"):
 # subscribed to its odometer and speed, and visited on the first step one of its events can
 # come (a few comparisons a step, against a visit's bounds and bookkeeping). Dense humps at a
-# 1 s step otherwise ask for a visit nearly every step near a hump.
-
+# 1 s step otherwise ask for a visit nearly every step near a hump. Only at SUMO steps of at
+# least _POLL_FROM_STEP_S [s] (its default is 1 s): at finer steps the visits' bounds are
+# tight enough that watching each step costs more than it saves (measured on the city at
+# 0.1 s: a fifth more controller time; on Bologna at 1 s, a fifth less).
 _POLL_STEPS = 8
-# ... at SUMO steps of at least this [s] (its default is 1 s). At finer steps the visits'
-# bounds are tight enough that watching each step costs more than it saves (measured on the
-# city at 0.1 s: a fifth more controller time; on Bologna at 1 s, a fifth less).
 _POLL_FROM_STEP_S = 0.5
 
 _FREE, _BRAKE, _HOLD = "free", "brake", "hold"
