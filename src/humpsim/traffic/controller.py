@@ -309,6 +309,11 @@ class _Pair:
     def slows(self):
         return self.target_ms < self.desired_ms
 
+    @property
+    def margin_m(self):
+        """How much closer [m] its leading edge may be than ``entry_m`` says."""
+        return 0.0 if self.anchored else self.drift_m
+
 
 class _Ramp(NamedTuple):
     """A release order (``vehicle.slowDown`` to a higher speed): SUMO raises the commanded
@@ -555,12 +560,18 @@ class HumpController:
             watch = vehicle.watch
             if watch is not None:
                 reach = (speed + vehicle.driver.max_accel_ms2 * step) * step
+                braking = watch.braking
                 if (
                     odometer >= watch.at_m
                     or odometer + reach >= watch.before_m
                     or odometer + 2 * reach >= watch.trace_m
                     or now + 1e-6 >= watch.at_s
-                    or (watch.braking is not None and self._may_brake(vehicle, odometer, speed))
+                    or (
+                        braking is not None
+                        and self._braking_due(
+                            braking, braking.entry_m - odometer - braking.margin_m, speed, reach
+                        )
+                    )
                     or (
                         watch.route_index is not None
                         and values[route_index_id] != watch.route_index
@@ -606,17 +617,15 @@ class HumpController:
             vehicle.watch, vehicle.due_s = None, now
             heapq.heappush(self._visits, (now, vehicle_id))
 
-    def _may_brake(self, vehicle, odometer, speed):
-        """Whether the braking condition of :meth:`_control` may hold now for the hump the
-        polled vehicle is watched for (its leading edge taken the most it may be closer, if
-        not yet exact)."""
-        pair = vehicle.watch.braking
-        step = self._step_s
-        to_go = pair.entry_m - odometer - (0.0 if pair.anchored else pair.drift_m)
+    def _braking_due(self, pair, to_go, speed, reach):
+        """Whether a vehicle at ``speed`` [m/s], ``to_go`` [m] short of the pair's leading edge
+        and able to cover ``reach`` [m] in the next step, is to start its speed order for the
+        hump now: within the step's reach of it, or at its braking point within the drivers'
+        sight (the distance left after the next step's travel is the braking distance)."""
         target = pair.target_ms
-        return to_go <= (speed + vehicle.driver.max_accel_ms2 * step) * step or (
+        return to_go <= reach or (
             speed > target
-            and to_go - speed * step <= (speed**2 - target**2) / (2 * pair.decel_ms2)
+            and to_go - speed * self._step_s <= (speed**2 - target**2) / (2 * pair.decel_ms2)
             and to_go <= self.radius_m
         )
 
@@ -851,7 +860,7 @@ class HumpController:
                 continue  # sampled every step by _sample
             if state == _AHEAD:
                 to_go = pair.entry_m - odometer
-                margin = 0.0 if pair.anchored else pair.drift_m
+                margin = pair.margin_m
                 # Measured when its trace may be due, and on every visit near it while the
                 # junctions ahead may put it elsewhere than estimated.
                 if not pair.anchored and to_go - margin <= (
@@ -862,7 +871,7 @@ class HumpController:
                     if to_go is None:
                         gone.append(pair)
                         continue
-                    margin = 0.0 if pair.anchored else pair.drift_m
+                    margin = pair.margin_m
                 if bounds.earliest(to_go - lead_m - margin) - step > next_visit - now:
                     entry_m = odometer + to_go - margin  # its first events, for the watch
                     watch.before_m = min(watch.before_m, entry_m - self.approach_m)
@@ -1079,11 +1088,7 @@ class HumpController:
             return math.inf
         to_go = ahead.entry_m - odometer
         target, decel = ahead.target_ms, ahead.decel_ms2
-        braking = to_go <= reach or (
-            speed > target
-            and to_go - speed * step <= (speed**2 - target**2) / (2 * decel)
-            and to_go <= self.radius_m
-        )
+        braking = self._braking_due(ahead, to_go, speed, reach)
         if braking and ahead.lane_check and self._beside(vehicle_id, ahead):
             return math.inf  # passing beside it: no braking; the trace's visit decides
         if to_go <= reach:  # on the hump within a step, already slow enough: hold
