@@ -18,7 +18,7 @@ from humpsim.traffic.controller import braking_steps
 from humpsim.traffic.run import run_scenario
 from humpsim.traffic.simulate import Simulation, run_simulation
 from humpsim.vehicles import get_vehicle
-from test_run import CORRIDOR, EASTBOUND, write_scenario
+from test_run import CORRIDOR, EASTBOUND, ROOT, write_scenario
 
 # Vehicles of fixed desired speed and no dawdling (sigma 0): at either step the same driver
 # draws the same crossing speed, and nothing random in SUMO tells the runs apart.
@@ -309,6 +309,25 @@ def test_watching_each_step_drives_and_captures_as_visiting(
     assert alike.mean() >= share_alike
     others = watched.columns.difference(numbers)
     assert watched[others].equals(visited[others])
+
+
+def test_vehicles_teleported_while_recorded_at_a_2_s_step_are_counted(tmp_path):
+    """The corridor at a 2 s step jams, and SUMO teleports vehicles whose traces over a hump
+    are being recorded. SUMO had gathered their samples of that step before the teleport was
+    known: they are dropped, the pair is counted as teleported, and the run completes."""
+    text = (ROOT / "scenarios" / "corridor.toml").read_text()
+    text = text.replace("step_length_s = 0.1", "step_length_s = 2.0")
+    text = text.replace("duration_s = 1200", "duration_s = 300")
+    text = text.replace('"../networks/', f'"{ROOT / "networks"}/')
+    text = text.replace(
+        '"corridor.humps.add.xml"', f'"{ROOT / "scenarios" / "corridor.humps.add.xml"}"'
+    )
+    path = tmp_path / "coarse.toml"
+    path.write_text(text)
+    result = run_scenario(path, tmp_path / "out", progress=False, plots=False)
+    excluded = json.loads((tmp_path / "out" / "run.json").read_text())["excluded"]
+    assert excluded["humps"]["teleported"] > 0
+    assert len(result.crossings) > 100
 
 
 def test_hump_shorter_than_one_steps_travel_is_crossed_and_evaluated(tmp_path):

@@ -555,7 +555,11 @@ class HumpController:
         lane_id, lane_pos_id = self._lane_vars
         step = self._step_s
         for vehicle_id, values in self.sumo.vehicle.getAllSubscriptionResults().items():
-            vehicle = self._vehicles[vehicle_id]  # subscribed only while it records or is polled
+            vehicle = self._vehicles.get(vehicle_id)  # subscribed while it records or is polled
+            if vehicle is None:
+                # Its teleport started this step: unsubscribed (and counted) after SUMO had
+                # gathered the step's results.
+                continue
             odometer, speed = values[distance_id], values[speed_id]
             watch = vehicle.watch
             if watch is not None:
